@@ -1,0 +1,1 @@
+"""Prism shader toolchain."""

@@ -1,0 +1,40 @@
+"""Source front-end: turns a shader source file into a `SourceUnit`.
+
+    load_source(path, *, include_dirs=(), defines={}) -> SourceUnit
+
+dispatches on the extension: `.glsl` (annotated GLSL, sokol-shdc syntax), `.vert`/`.frag`/`.comp`
+(Vulkan GLSL stage files; a list of paths makes one program of a .vert+.frag pair), `.wgsl`.
+`defines` are not applied here: the compiler passes them to glslang.
+"""
+from __future__ import annotations
+
+import os
+
+from ..errors import error
+from .annotated import load_annotated
+from .model import PipelineLine, ProgramSource, SourceUnit, StageSource
+from .stagefiles import STAGE_EXTENSIONS, load_stage_file, load_stage_files
+from .wgsl import load_wgsl
+
+__all__ = [
+    "load_source", "load_annotated", "load_stage_files", "load_stage_file", "load_wgsl",
+    "SourceUnit", "ProgramSource", "StageSource", "PipelineLine",
+]
+
+
+def load_source(path, *, include_dirs=(), defines={}) -> SourceUnit:  # noqa: B006 - never mutated
+    """Load one source. `path` may also be a list/tuple of stage files (e.g. a .vert + .frag pair)."""
+    if isinstance(path, (list, tuple)):
+        if len(path) == 1:
+            path = path[0]
+        else:
+            return load_stage_files(path)
+    p = str(path)
+    ext = os.path.splitext(p)[1].lower()
+    if ext == ".glsl":
+        return load_annotated(p, include_dirs=include_dirs, defines=defines)
+    if ext in STAGE_EXTENSIONS:
+        return load_stage_files([p])
+    if ext == ".wgsl":
+        return load_wgsl(p)
+    raise error(p, 0, 0, f"unknown source file extension '{ext}' (expected .glsl, .vert, .frag, .comp or .wgsl)")

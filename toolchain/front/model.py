@@ -1,0 +1,85 @@
+"""Data model produced by the source front-end.
+
+Every loader (annotated GLSL, Vulkan stage files, WGSL) returns a `SourceUnit`. Stage text is
+complete GLSL (with its `#version` line) plus a `line_map` so that any diagnostic glslang reports
+on a generated line can be pointed back at the user's original file and line.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+STAGES = ("vertex", "fragment", "compute")
+OPTION_TARGETS = ("glsl", "msl", "hlsl")
+
+
+def empty_options() -> dict[str, set[str]]:
+    return {t: set() for t in OPTION_TARGETS}
+
+
+@dataclass
+class StageSource:
+    """One stage of one program, ready for glslang.
+
+    `glsl` starts with a `#version` line; `line_map[i]` is the (original file, 1-based line) of
+    generated line i+1. `options` maps "glsl"/"msl"/"hlsl" to the set of @*_options given inside
+    the @vs ("fixup_clipspace", "flip_vert_y").
+    """
+
+    name: str
+    stage: str  # "vertex" | "fragment" | "compute"
+    glsl: str
+    line_map: list[tuple[str, int]]
+    options: dict[str, set[str]]
+    file: str
+
+    def origin(self, line: int) -> tuple[str, int]:
+        """Original (file, line) of generated 1-based `line`; clamped, never raises."""
+        if not self.line_map:
+            return (self.file, max(int(line), 1))
+        i = min(max(int(line), 1), len(self.line_map)) - 1
+        return self.line_map[i]
+
+
+@dataclass
+class PipelineLine:
+    """One `key=value` of a `@pipeline PROGRAM …` tag; `col` is the column of the key."""
+
+    program: str
+    key: str
+    value: str
+    file: str
+    line: int
+    col: int
+
+
+@dataclass
+class ProgramSource:
+    """A linked program: stage name ("vertex"/"fragment"/"compute") -> its rewritten source."""
+
+    name: str
+    stages: dict[str, StageSource]
+    file: str
+    line: int
+    pipeline: list[PipelineLine] = field(default_factory=list)
+
+
+@dataclass
+class SourceUnit:
+    """Everything the front-end learned from one source (file or stage-file set)."""
+
+    path: str
+    kind: str  # "annotated" | "stages" | "wgsl"
+    module: str
+    programs: list[ProgramSource]
+    ctypes: dict[str, str] = field(default_factory=dict)
+    headers: list[str] = field(default_factory=list)
+    image_sample_types: dict[str, str] = field(default_factory=dict)
+    sampler_types: dict[str, str] = field(default_factory=dict)
+    dependencies: list[str] = field(default_factory=list)
+    wgsl: str | None = None
+
+    def program(self, name: str) -> ProgramSource:
+        for p in self.programs:
+            if p.name == name:
+                return p
+        raise KeyError(name)

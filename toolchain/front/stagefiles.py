@@ -1,0 +1,73 @@
+"""Vulkan GLSL stage files (`.vert` / `.frag` / `.comp`).
+
+One ProgramSource named after the file stem (for a pair, the common stem; when the stems differ,
+the vertex file's stem). No location rewriting: Vulkan GLSL has explicit locations and glslang
+reports missing ones itself. A file without `#version` gets `#version 450` prepended (the
+line_map maps it to line 1).
+"""
+from __future__ import annotations
+
+import os
+import re
+
+from ..errors import error
+from .annotated import read_utf8, split_lines
+from .model import ProgramSource, SourceUnit, StageSource, empty_options
+
+STAGE_EXTENSIONS = {".vert": "vertex", ".frag": "fragment", ".comp": "compute"}
+_VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version\b", re.M)
+
+
+def _stem(path: str) -> str:
+    return os.path.splitext(os.path.basename(path))[0]
+
+
+def load_stage_file(path) -> StageSource:
+    """Read one stage file into a StageSource (stage from the extension)."""
+    path = str(path)
+    ext = os.path.splitext(path)[1].lower()
+    stage = STAGE_EXTENSIONS.get(ext)
+    if stage is None:
+        raise error(path, 0, 0, f"unknown stage file extension '{ext}' (expected .vert, .frag or .comp)")
+    text = read_utf8(path)
+    lines = split_lines(text)
+    if not any(ln.strip() for ln in lines):
+        raise error(path, 0, 0, "file is empty")
+    line_map = [(path, i) for i in range(1, len(lines) + 1)]
+    if not _VERSION_RE.search(text):
+        lines.insert(0, "#version 450")
+        line_map.insert(0, (path, 1))
+    glsl = "\n".join(lines) + "\n"
+    return StageSource(os.path.basename(path), stage, glsl, line_map, empty_options(), path)
+
+
+def load_stage_files(paths) -> SourceUnit:
+    """One program from one or more stage files (at most one per stage; compute stands alone)."""
+    if isinstance(paths, (str, os.PathLike)):
+        paths = [paths]
+    paths = [str(p) for p in paths]
+    if not paths:
+        raise ValueError("load_stage_files: no paths given")
+    stages: dict[str, StageSource] = {}
+    for p in paths:
+        ext = os.path.splitext(p)[1].lower()
+        stage = STAGE_EXTENSIONS.get(ext)
+        if stage is None:
+            raise error(p, 0, 0, f"unknown stage file extension '{ext}' (expected .vert, .frag or .comp)")
+        if stage in stages:
+            raise error(p, 0, 0, f"two {stage} stage files given ('{stages[stage].file}' and '{p}')")
+        stages[stage] = load_stage_file(p)
+    if "compute" in stages and len(stages) > 1:
+        raise error(stages["compute"].file, 0, 0, "a .comp file cannot be combined with graphics stage files")
+    stems = {_stem(p) for p in paths}
+    first = stages.get("vertex") or stages.get("compute") or stages["fragment"]
+    name = stems.pop() if len(stems) == 1 else _stem(first.file)
+    order = [s for s in ("vertex", "fragment", "compute") if s in stages]
+    prog = ProgramSource(name, {s: stages[s] for s in order}, first.file, 1, [])
+    return SourceUnit(
+        path=first.file,
+        kind="stages",
+        module=name,
+        programs=[prog],
+        dependencies=[os.path.abspath(stages[s].file) for s in order],
+    )
