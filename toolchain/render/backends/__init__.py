@@ -1,0 +1,69 @@
+"""Renderer backends: one module per renderer, each run inside `toolchain.render.worker`.
+
+Renderer protocol — every backend module exposes:
+
+- `NAME: str` — the renderer name (`lavapipe`, `osmesa`, `egl`, `wgpu`), equal to the module name.
+- `TARGETS: tuple[str, ...]` — the Prism targets it consumes (e.g. `("spirv",)`, `("glsl450", …)`).
+- `probe() -> dict` — create a context/device and describe it:
+  `{"renderer", "device", "driver", "api_version", "init_ms"}`; raises `RendererUnavailable`
+  ("renderer X unavailable: install Y") when its library or a suitable device is missing.
+- `render(request: dict) -> dict` — handle one request in this process. Ops so far:
+  `{"op": "probe"}` -> the probe dict; `{"op": "clear", "resolution": [w, h], "clear": [r, g, b, a],
+  "out": path}` -> clears an offscreen RGBA8 target, reads it back, writes the PNG (top row first)
+  and returns `{"image": path, "width", "height", ...probe}`. (`"out_dir"` instead of `"out"` writes
+  `OUT_DIR/<renderer>-clear.png`.) The draw op comes later and reuses each module's
+  `_create_context`, `_create_target` and `_readback`.
+
+Heavy imports (vulkan, moderngl, wgpu, ctypes libraries) happen inside functions so that importing a
+backend module never fails; a missing dependency surfaces as `RendererUnavailable`.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+BUILTIN = ("lavapipe", "osmesa", "egl", "wgpu")
+
+
+class RendererUnavailable(Exception):
+    """The renderer cannot run here (library, driver or device missing). str() says what to install."""
+
+    def __init__(self, message: str):
+        super().__init__(message)
+        self.message = message
+
+
+def output_path(request: dict, renderer: str, stem: str) -> str:
+    """Where a request wants its image: `out`, else `out_dir/<renderer>-<stem>.png`."""
+    if request.get("out"):
+        return str(request["out"])
+    if request.get("out_dir"):
+        return str(Path(request["out_dir"]) / f"{renderer}-{stem}.png")
+    raise ValueError("request needs `out` (a PNG path) or `out_dir`")
+
+
+def clear_params(request: dict) -> tuple[int, int, tuple[float, float, float, float]]:
+    w, h = (int(x) for x in request.get("resolution", (256, 256)))
+    c = [float(x) for x in request.get("clear", (1.0, 1.0, 0.8, 1.0))]
+    if len(c) == 3:
+        c.append(1.0)
+    return w, h, (c[0], c[1], c[2], c[3])
+
+
+def lvp_icd() -> str | None:
+    """The lavapipe Vulkan ICD json, if Mesa's is installed."""
+    for d in ("/usr/share/vulkan/icd.d", "/etc/vulkan/icd.d", "/usr/local/share/vulkan/icd.d"):
+        p = Path(d)
+        if p.is_dir():
+            for f in sorted(p.glob("lvp_icd*.json")):
+                return str(f)
+    return None
+
+
+def use_lavapipe_icd() -> str | None:
+    """Point the Vulkan loader at lavapipe only (VK_ICD_FILENAMES and VK_DRIVER_FILES), before it loads."""
+    icd = lvp_icd()
+    if icd:
+        os.environ["VK_ICD_FILENAMES"] = icd
+        os.environ["VK_DRIVER_FILES"] = icd
+    return icd

@@ -1,0 +1,95 @@
+"""egl: Mesa llvmpipe OpenGL 4.5 core through EGL (surfaceless), via `moderngl.create_context(backend="egl")`.
+
+Context creation (`_create_context`): before libEGL loads, the environment is pinned to Mesa's
+software path — EGL_PLATFORM=surfaceless (no display server), __EGL_VENDOR_LIBRARY_FILENAMES = Mesa's
+glvnd vendor json (so an NVIDIA EGL vendor isn't picked), LIBGL_ALWAYS_SOFTWARE=1 and
+GALLIUM_DRIVER=llvmpipe (unless the caller already set them); then
+`moderngl.create_context(standalone=True, backend="egl", require=330)`. GL_RENDERER must name
+llvmpipe, else RendererUnavailable. Target and readback are the shared FBO code in `_gl`.
+"""
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+
+from toolchain.render.backends import RendererUnavailable, clear_params, output_path
+from toolchain.render.backends import _gl
+
+NAME = "egl"
+TARGETS = ("glsl330", "glsl410", "glsl430", "glsl450", "essl300")
+INSTALL = "renderer egl unavailable: install libegl1 libgl1-mesa-dri (and the Python package moderngl)"
+
+_MESA_VENDOR = ("/usr/share/glvnd/egl_vendor.d/50_mesa.json", "/etc/glvnd/egl_vendor.d/50_mesa.json")
+
+
+def _pin_mesa_env() -> None:
+    os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+    if "__EGL_VENDOR_LIBRARY_FILENAMES" not in os.environ:
+        for p in _MESA_VENDOR:
+            if Path(p).is_file():
+                os.environ["__EGL_VENDOR_LIBRARY_FILENAMES"] = p
+                break
+    os.environ.setdefault("LIBGL_ALWAYS_SOFTWARE", "1")
+    os.environ.setdefault("GALLIUM_DRIVER", "llvmpipe")
+
+
+def _create_context():
+    _pin_mesa_env()
+    try:
+        import moderngl
+    except ImportError as e:
+        raise RendererUnavailable(f"{INSTALL} ({e})") from None
+    try:
+        ctx = moderngl.create_context(standalone=True, backend="egl", require=330)
+    except Exception as e:  # noqa: BLE001 — glcontext raises plain Exceptions for missing libEGL / no display
+        raise RendererUnavailable(f"{INSTALL} ({type(e).__name__}: {e})") from None
+    renderer = ctx.info.get("GL_RENDERER", "")
+    if "llvmpipe" not in renderer.lower():
+        ctx.release()
+        raise RendererUnavailable(f"renderer egl unavailable: EGL gave {renderer!r}, not Mesa llvmpipe "
+                                  f"(install libegl1 libgl1-mesa-dri; EGL_PLATFORM=surfaceless)")
+    return ctx
+
+
+_create_target = _gl.create_target
+_readback = _gl.readback
+
+
+def _info(ctx, init_ms: float) -> dict:
+    return {"renderer": NAME, **_gl.gl_info(ctx), "egl_platform": os.environ.get("EGL_PLATFORM", ""),
+            "init_ms": round(init_ms, 3)}
+
+
+def probe() -> dict:
+    t0 = time.perf_counter()
+    ctx = _create_context()
+    ms = (time.perf_counter() - t0) * 1000.0
+    try:
+        return _info(ctx, ms)
+    finally:
+        ctx.release()
+
+
+def render(request: dict) -> dict:
+    op = request.get("op", "probe")
+    if op == "probe":
+        return probe()
+    if op == "clear":
+        from toolchain.render.compare import write_png
+        w, h, clear = clear_params(request)
+        out = output_path(request, NAME, "clear")
+        t0 = time.perf_counter()
+        ctx = _create_context()
+        init_ms = (time.perf_counter() - t0) * 1000.0
+        try:
+            t1 = time.perf_counter()
+            fbo = _create_target(ctx, w, h)
+            fbo.clear(*clear, depth=1.0)
+            img = _readback(fbo, w, h)
+            render_ms = (time.perf_counter() - t1) * 1000.0
+            write_png(out, img)
+            return {**_info(ctx, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}
+        finally:
+            ctx.release()
+    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear)")

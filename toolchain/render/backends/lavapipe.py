@@ -1,0 +1,284 @@
+"""lavapipe: Mesa's CPU Vulkan driver, through the `vulkan` Python package (cffi over libvulkan.so.1).
+
+Context creation (`_create_context`): VK_ICD_FILENAMES / VK_DRIVER_FILES are pointed at Mesa's
+`lvp_icd.*.json` (when installed) before the loader is first used, so lavapipe is picked even when
+other ICDs (a real GPU) exist; then a Vulkan 1.x instance, the physical device whose name says
+llvmpipe/lavapipe, a logical device with one graphics queue and a command pool.
+Targets (`_create_target`): an R8G8B8A8_UNORM colour image (COLOR_ATTACHMENT | TRANSFER_SRC) plus
+an optional D32_SFLOAT depth image, a render pass (load op CLEAR, colour ends in TRANSFER_SRC_OPTIMAL)
+and a framebuffer. `_readback` copies the colour image into a host-visible buffer and returns uint8
+(H, W, 4), row 0 = top of the image (Vulkan's framebuffer origin is top-left).
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from toolchain.render.backends import RendererUnavailable, clear_params, output_path, use_lavapipe_icd
+
+NAME = "lavapipe"
+TARGETS = ("spirv",)
+INSTALL = "renderer lavapipe unavailable: install mesa-vulkan-drivers libvulkan1 (and the Python package vulkan)"
+
+
+def _vk():
+    use_lavapipe_icd()
+    try:
+        import vulkan as vk
+    except (ImportError, OSError) as e:  # the package raises OSError when libvulkan.so.1 is missing
+        raise RendererUnavailable(f"{INSTALL} ({type(e).__name__}: {e})") from None
+    return vk
+
+
+@dataclass
+class VkContext:
+    vk: object
+    instance: object
+    physical_device: object
+    device: object
+    queue: object
+    queue_family: int
+    command_pool: object
+    device_name: str
+    driver: str
+    api_version: str
+    memory_properties: object = None
+    _destroy: list = field(default_factory=list)
+
+    def memory_type(self, type_bits: int, props: int) -> int:
+        mp = self.memory_properties
+        for i in range(mp.memoryTypeCount):
+            if type_bits & (1 << i) and (mp.memoryTypes[i].propertyFlags & props) == props:
+                return i
+        raise RuntimeError(f"no Vulkan memory type for bits {type_bits:#x} with properties {props:#x}")
+
+    def allocate(self, requirements, props: int):
+        vk = self.vk
+        return vk.vkAllocateMemory(self.device, vk.VkMemoryAllocateInfo(
+            allocationSize=requirements.size,
+            memoryTypeIndex=self.memory_type(requirements.memoryTypeBits, props)), None)
+
+    def create_buffer(self, size: int, usage: int, props: int):
+        vk = self.vk
+        buf = vk.vkCreateBuffer(self.device, vk.VkBufferCreateInfo(
+            size=size, usage=usage, sharingMode=vk.VK_SHARING_MODE_EXCLUSIVE), None)
+        mem = self.allocate(vk.vkGetBufferMemoryRequirements(self.device, buf), props)
+        vk.vkBindBufferMemory(self.device, buf, mem, 0)
+        return buf, mem
+
+    def create_image(self, w: int, h: int, fmt: int, usage: int, aspect: int):
+        vk = self.vk
+        img = vk.vkCreateImage(self.device, vk.VkImageCreateInfo(
+            imageType=vk.VK_IMAGE_TYPE_2D, format=fmt, extent=vk.VkExtent3D(w, h, 1), mipLevels=1, arrayLayers=1,
+            samples=vk.VK_SAMPLE_COUNT_1_BIT, tiling=vk.VK_IMAGE_TILING_OPTIMAL, usage=usage,
+            sharingMode=vk.VK_SHARING_MODE_EXCLUSIVE, initialLayout=vk.VK_IMAGE_LAYOUT_UNDEFINED), None)
+        mem = self.allocate(vk.vkGetImageMemoryRequirements(self.device, img), vk.VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)
+        vk.vkBindImageMemory(self.device, img, mem, 0)
+        view = vk.vkCreateImageView(self.device, vk.VkImageViewCreateInfo(
+            image=img, viewType=vk.VK_IMAGE_VIEW_TYPE_2D, format=fmt,
+            subresourceRange=vk.VkImageSubresourceRange(aspectMask=aspect, baseMipLevel=0, levelCount=1,
+                                                        baseArrayLayer=0, layerCount=1)), None)
+        return img, mem, view
+
+    def submit(self, record) -> None:
+        """Record a one-shot command buffer with `record(cmd)`, submit it and wait."""
+        vk = self.vk
+        cmd = vk.vkAllocateCommandBuffers(self.device, vk.VkCommandBufferAllocateInfo(
+            commandPool=self.command_pool, level=vk.VK_COMMAND_BUFFER_LEVEL_PRIMARY, commandBufferCount=1))[0]
+        vk.vkBeginCommandBuffer(cmd, vk.VkCommandBufferBeginInfo(flags=vk.VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT))
+        record(cmd)
+        vk.vkEndCommandBuffer(cmd)
+        fence = vk.vkCreateFence(self.device, vk.VkFenceCreateInfo(), None)
+        vk.vkQueueSubmit(self.queue, 1, [vk.VkSubmitInfo(commandBufferCount=1, pCommandBuffers=[cmd])], fence)
+        vk.vkWaitForFences(self.device, 1, [fence], vk.VK_TRUE, 60_000_000_000)
+        vk.vkDestroyFence(self.device, fence, None)
+        vk.vkFreeCommandBuffers(self.device, self.command_pool, 1, [cmd])
+
+    def destroy(self) -> None:
+        vk = self.vk
+        for fn, obj in reversed(self._destroy):
+            fn(self.device, obj, None)
+        self._destroy.clear()
+        vk.vkDestroyCommandPool(self.device, self.command_pool, None)
+        vk.vkDestroyDevice(self.device, None)
+        vk.vkDestroyInstance(self.instance, None)
+
+
+def _version(v: int) -> str:
+    return f"{v >> 22}.{(v >> 12) & 0x3FF}.{v & 0xFFF}"
+
+
+def _create_context() -> VkContext:
+    vk = _vk()
+    try:
+        instance = vk.vkCreateInstance(vk.VkInstanceCreateInfo(pApplicationInfo=vk.VkApplicationInfo(
+            pApplicationName="prism", applicationVersion=1, pEngineName="prism", engineVersion=1,
+            apiVersion=vk.VK_MAKE_VERSION(1, 1, 0))), None)
+    except Exception as e:  # VkErrorIncompatibleDriver etc.
+        raise RendererUnavailable(f"{INSTALL} (vkCreateInstance failed: {type(e).__name__} {e})") from None
+    chosen = None
+    names = []
+    for pd in vk.vkEnumeratePhysicalDevices(instance):
+        props = vk.vkGetPhysicalDeviceProperties(pd)
+        name = vk.ffi.string(props.deviceName).decode() if not isinstance(props.deviceName, str) else props.deviceName
+        names.append(name)
+        if chosen is None and ("llvmpipe" in name.lower() or "lavapipe" in name.lower()):
+            chosen = (pd, props, name)
+    if chosen is None:
+        vk.vkDestroyInstance(instance, None)
+        raise RendererUnavailable(f"{INSTALL} (no lavapipe device; Vulkan devices: {names or 'none'})")
+    pd, props, name = chosen
+    families = vk.vkGetPhysicalDeviceQueueFamilyProperties(pd)
+    qf = next(i for i, f in enumerate(families) if f.queueFlags & vk.VK_QUEUE_GRAPHICS_BIT)
+    device = vk.vkCreateDevice(pd, vk.VkDeviceCreateInfo(queueCreateInfoCount=1, pQueueCreateInfos=[
+        vk.VkDeviceQueueCreateInfo(queueFamilyIndex=qf, queueCount=1, pQueuePriorities=[1.0])]), None)
+    queue = vk.vkGetDeviceQueue(device, qf, 0)
+    pool = vk.vkCreateCommandPool(device, vk.VkCommandPoolCreateInfo(
+        queueFamilyIndex=qf, flags=vk.VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT), None)
+    driver = _driver_info(vk, pd, props)
+    ctx = VkContext(vk, instance, pd, device, queue, qf, pool, name, driver, _version(props.apiVersion))
+    ctx.memory_properties = vk.vkGetPhysicalDeviceMemoryProperties(pd)
+    return ctx
+
+
+def _driver_info(vk, pd, props) -> str:
+    try:
+        drv = vk.VkPhysicalDeviceDriverProperties()
+        p2 = vk.VkPhysicalDeviceProperties2(pNext=drv)
+        vk.vkGetPhysicalDeviceProperties2(pd, p2)
+        s = lambda x: x if isinstance(x, str) else vk.ffi.string(x).decode()  # noqa: E731
+        return f"{s(drv.driverName)} {s(drv.driverInfo)}".strip()
+    except Exception:  # noqa: BLE001 — older loaders/packages: fall back to the raw version
+        return f"driverVersion {props.driverVersion:#x}"
+
+
+@dataclass
+class Target:
+    width: int
+    height: int
+    color: tuple               # (image, memory, view)
+    depth: tuple | None
+    render_pass: object
+    framebuffer: object
+    color_format: int
+
+
+def _create_target(ctx: VkContext, w: int, h: int, *, depth: bool = True) -> Target:
+    vk = ctx.vk
+    cf = vk.VK_FORMAT_R8G8B8A8_UNORM
+    color = ctx.create_image(w, h, cf, vk.VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | vk.VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                             vk.VK_IMAGE_ASPECT_COLOR_BIT)
+    attachments = [vk.VkAttachmentDescription(
+        format=cf, samples=vk.VK_SAMPLE_COUNT_1_BIT, loadOp=vk.VK_ATTACHMENT_LOAD_OP_CLEAR,
+        storeOp=vk.VK_ATTACHMENT_STORE_OP_STORE, stencilLoadOp=vk.VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+        stencilStoreOp=vk.VK_ATTACHMENT_STORE_OP_DONT_CARE, initialLayout=vk.VK_IMAGE_LAYOUT_UNDEFINED,
+        finalLayout=vk.VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL)]
+    dimg = None
+    depth_ref = None
+    if depth:
+        df = vk.VK_FORMAT_D32_SFLOAT
+        dimg = ctx.create_image(w, h, df, vk.VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, vk.VK_IMAGE_ASPECT_DEPTH_BIT)
+        attachments.append(vk.VkAttachmentDescription(
+            format=df, samples=vk.VK_SAMPLE_COUNT_1_BIT, loadOp=vk.VK_ATTACHMENT_LOAD_OP_CLEAR,
+            storeOp=vk.VK_ATTACHMENT_STORE_OP_DONT_CARE, stencilLoadOp=vk.VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+            stencilStoreOp=vk.VK_ATTACHMENT_STORE_OP_DONT_CARE, initialLayout=vk.VK_IMAGE_LAYOUT_UNDEFINED,
+            finalLayout=vk.VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL))
+        depth_ref = vk.VkAttachmentReference(attachment=1, layout=vk.VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL)
+    subpass = vk.VkSubpassDescription(
+        pipelineBindPoint=vk.VK_PIPELINE_BIND_POINT_GRAPHICS, colorAttachmentCount=1,
+        pColorAttachments=[vk.VkAttachmentReference(attachment=0, layout=vk.VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL)],
+        pDepthStencilAttachment=depth_ref)
+    dep = vk.VkSubpassDependency(
+        srcSubpass=0, dstSubpass=vk.VK_SUBPASS_EXTERNAL,
+        srcStageMask=vk.VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, dstStageMask=vk.VK_PIPELINE_STAGE_TRANSFER_BIT,
+        srcAccessMask=vk.VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, dstAccessMask=vk.VK_ACCESS_TRANSFER_READ_BIT)
+    rp = vk.vkCreateRenderPass(ctx.device, vk.VkRenderPassCreateInfo(
+        attachmentCount=len(attachments), pAttachments=attachments, subpassCount=1, pSubpasses=[subpass],
+        dependencyCount=1, pDependencies=[dep]), None)
+    views = [color[2]] + ([dimg[2]] if dimg else [])
+    fb = vk.vkCreateFramebuffer(ctx.device, vk.VkFramebufferCreateInfo(
+        renderPass=rp, attachmentCount=len(views), pAttachments=views, width=w, height=h, layers=1), None)
+    d = ctx._destroy
+    for img, mem, view in [color] + ([dimg] if dimg else []):
+        d += [(vk.vkFreeMemory, mem), (vk.vkDestroyImage, img), (vk.vkDestroyImageView, view)]
+    d += [(vk.vkDestroyRenderPass, rp), (vk.vkDestroyFramebuffer, fb)]
+    return Target(w, h, color, dimg, rp, fb, cf)
+
+
+def begin_render_pass(ctx: VkContext, cmd, target: Target, clear) -> None:
+    vk = ctx.vk
+    clears = [vk.VkClearValue(color=vk.VkClearColorValue(float32=list(clear)))]
+    if target.depth:
+        clears.append(vk.VkClearValue(depthStencil=vk.VkClearDepthStencilValue(depth=1.0, stencil=0)))
+    vk.vkCmdBeginRenderPass(cmd, vk.VkRenderPassBeginInfo(
+        renderPass=target.render_pass, framebuffer=target.framebuffer,
+        renderArea=vk.VkRect2D(offset=vk.VkOffset2D(0, 0), extent=vk.VkExtent2D(target.width, target.height)),
+        clearValueCount=len(clears), pClearValues=clears), vk.VK_SUBPASS_CONTENTS_INLINE)
+
+
+def _readback(ctx: VkContext, target: Target) -> np.ndarray:
+    """Colour attachment (in TRANSFER_SRC_OPTIMAL, after the render pass) -> uint8 (H, W, 4), top row first."""
+    vk = ctx.vk
+    w, h = target.width, target.height
+    size = w * h * 4
+    buf, mem = ctx.create_buffer(size, vk.VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                 vk.VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | vk.VK_MEMORY_PROPERTY_HOST_COHERENT_BIT)
+    try:
+        ctx.submit(lambda cmd: vk.vkCmdCopyImageToBuffer(
+            cmd, target.color[0], vk.VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buf, 1, [vk.VkBufferImageCopy(
+                bufferOffset=0, bufferRowLength=0, bufferImageHeight=0,
+                imageSubresource=vk.VkImageSubresourceLayers(aspectMask=vk.VK_IMAGE_ASPECT_COLOR_BIT, mipLevel=0,
+                                                             baseArrayLayer=0, layerCount=1),
+                imageOffset=vk.VkOffset3D(0, 0, 0), imageExtent=vk.VkExtent3D(w, h, 1))]))
+        data = vk.vkMapMemory(ctx.device, mem, 0, size, 0)
+        img = np.frombuffer(bytes(data), np.uint8).reshape(h, w, 4).copy()
+        vk.vkUnmapMemory(ctx.device, mem)
+    finally:
+        vk.vkDestroyBuffer(ctx.device, buf, None)
+        vk.vkFreeMemory(ctx.device, mem, None)
+    return img
+
+
+def _info(ctx: VkContext, init_ms: float) -> dict:
+    return {"renderer": NAME, "device": ctx.device_name, "driver": ctx.driver, "api_version": ctx.api_version,
+            "init_ms": round(init_ms, 3)}
+
+
+def probe() -> dict:
+    t0 = time.perf_counter()
+    ctx = _create_context()
+    ms = (time.perf_counter() - t0) * 1000.0
+    try:
+        return _info(ctx, ms)
+    finally:
+        ctx.destroy()
+
+
+def render(request: dict) -> dict:
+    op = request.get("op", "probe")
+    if op == "probe":
+        return probe()
+    if op == "clear":
+        from toolchain.render.compare import write_png
+        w, h, clear = clear_params(request)
+        out = output_path(request, NAME, "clear")
+        t0 = time.perf_counter()
+        ctx = _create_context()
+        init_ms = (time.perf_counter() - t0) * 1000.0
+        try:
+            target = _create_target(ctx, w, h)
+            t1 = time.perf_counter()
+
+            def record(cmd):
+                begin_render_pass(ctx, cmd, target, clear)
+                ctx.vk.vkCmdEndRenderPass(cmd)
+            ctx.submit(record)
+            img = _readback(ctx, target)
+            render_ms = (time.perf_counter() - t1) * 1000.0
+            write_png(out, img)
+            return {**_info(ctx, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}
+        finally:
+            ctx.destroy()
+    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear)")

@@ -1,0 +1,107 @@
+"""Renderer worker: `python -m toolchain.render.worker NAME` — one request in, one result out.
+
+Reads a JSON request on stdin, imports the backend module `toolchain.render.backends.NAME` (or
+`NAME.py` from a directory in the os.pathsep-separated env var PRISM_RENDER_BACKENDS_EXTRA, used
+by tests for fake backends), calls `render(request)` and writes one JSON object to stdout:
+`{"status": "ok", ...result}`, `{"status": "unavailable", "message": ...}` (no such backend, or it
+raised RendererUnavailable) or `{"status": "error", "message": ..., "traceback": ...}` (a Python
+exception). Native code that prints to stdout cannot corrupt the result: fd 1 is redirected to
+stderr for the duration and the JSON goes to a private duplicate of the original stdout.
+Images are written by the backend to the paths / directory named in the request.
+"""
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import json
+import os
+import re
+import sys
+import time
+import traceback
+from pathlib import Path
+
+EXTRA_ENV = "PRISM_RENDER_BACKENDS_EXTRA"
+
+
+def load_backend(name: str):
+    """The backend module for `name`, or None if there is none."""
+    from toolchain.render.backends import RendererUnavailable  # noqa: F401  (ensures the package imports)
+
+    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
+        return None
+    modname = f"toolchain.render.backends.{name}"
+    try:
+        return importlib.import_module(modname)
+    except ModuleNotFoundError as e:
+        if e.name != modname:
+            raise
+    for d in filter(None, os.environ.get(EXTRA_ENV, "").split(os.pathsep)):
+        f = Path(d) / f"{name}.py"
+        if f.is_file():
+            spec = importlib.util.spec_from_file_location(f"prism_extra_backend_{name}", f)
+            mod = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(mod)
+            return mod
+    return None
+
+
+def handle(name: str, request: dict) -> dict:
+    from toolchain.render.backends import BUILTIN, RendererUnavailable
+
+    t0 = time.perf_counter()
+    try:
+        mod = load_backend(name)
+        if mod is None:
+            return {"status": "unavailable", "renderer": name,
+                    "message": f"no renderer named {name!r} (built-in: {', '.join(BUILTIN)})"}
+        result = mod.render(request)
+        out = {"status": "ok", "renderer": getattr(mod, "NAME", name)}
+        out.update(result or {})
+    except RendererUnavailable as e:
+        out = {"status": "unavailable", "renderer": name, "message": str(e)}
+    except Exception as e:  # noqa: BLE001 — reported to the parent, not hidden
+        out = {"status": "error", "renderer": name, "message": f"{type(e).__name__}: {e}",
+               "traceback": traceback.format_exc()}
+    out["worker_ms"] = round((time.perf_counter() - t0) * 1000.0, 3)
+    return out
+
+
+def main(argv: list[str]) -> int:
+    # keep the real stdout for the result; anything else written to fd 1 goes to stderr
+    result_fd = os.dup(1)
+    os.dup2(2, 1)
+    sys.stdout = sys.stderr
+    with os.fdopen(result_fd, "w") as result:
+        if len(argv) != 1:
+            out = {"status": "error", "message": "usage: python -m toolchain.render.worker NAME < request.json"}
+        else:
+            try:
+                request = json.loads(sys.stdin.read() or "{}")
+                if not isinstance(request, dict):
+                    raise ValueError("the request must be a JSON object")
+            except ValueError as e:
+                out = {"status": "error", "renderer": argv[0], "message": f"bad request: {e}"}
+            else:
+                out = handle(argv[0], request)
+        result.write(json.dumps(out, default=_json_default) + "\n")
+        result.flush()
+    return 0
+
+
+def _json_default(o):
+    try:
+        import numpy as np
+        if isinstance(o, np.generic):
+            return o.item()
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+    except ImportError:
+        pass
+    if isinstance(o, Path):
+        return str(o)
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
