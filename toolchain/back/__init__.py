@@ -1,0 +1,38 @@
+"""Emitters: hub SPIR-V of one stage -> one target's code. One module per emitter, named by the
+`emitter` key of a target profile; each exposes
+
+    emit(req: EmitRequest) -> Emitted
+    binding_table(program: dict, target: Target) -> dict   # the target's entry in reflection "bindings"
+"""
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+from types import ModuleType
+from typing import Any
+
+
+@dataclass
+class EmitRequest:
+    """Everything an emitter may use. `fixup` says what the target's clip space needs:
+    {"flip_y": bool, "z": None | "to_zero_one" | "to_minus_one_one"}."""
+
+    target: Any  # toolchain.targets.Target
+    stage: str
+    spirv: bytes
+    program: dict  # the program's reflection (resources with slots, pairs, bindings so far)
+    fixup: dict
+    stage_options: dict = field(default_factory=dict)  # {"glsl": {...}, "msl": {...}} from @*_options
+    options: Any = None  # toolchain.compiler.CompileOptions
+
+
+@dataclass
+class Emitted:
+    code: str | bytes
+    entry: str
+    notes: list[str] = field(default_factory=list)
+
+
+def emitter(name: str) -> ModuleType:
+    """The emitter module for a profile's `emitter` name (imported on first use)."""
+    return importlib.import_module(f"{__name__}.{name}")

@@ -1,0 +1,45 @@
+"""`naga_wgsl` emitter: hub SPIR-V -> WGSL through naga's SPIR-V front end and WGSL back end.
+
+The portable profile validates with no optional naga capabilities and rejects wgpu-only constructs
+(enable directives other than the standard ones, read_write storage in a vertex stage)."""
+from __future__ import annotations
+
+import re
+
+from ..hub.passes import clip_space_fixup
+from ..hub.spirv import Module
+from . import EmitRequest, Emitted
+from .._native_loader import native
+from .spirv import _resources
+
+# `enable` extensions that WebGPU implementations (browsers) define.
+_STANDARD_ENABLES = {"f16", "clip_distances", "dual_source_blending", "subgroups", "primitive_index"}
+
+
+class NotPortable(Exception):
+    """The shader needs something portable WGSL cannot express."""
+
+
+def emit(req: EmitRequest) -> Emitted:
+    data = req.spirv
+    if req.stage == "vertex" and (req.fixup["flip_y"] or req.fixup["z"]):
+        mod = Module.from_bytes(data)
+        clip_space_fixup(mod, flip_y=req.fixup["flip_y"], z=req.fixup["z"])
+        data = mod.to_bytes()
+    portable = bool(req.target.options.get("portable", True))
+    code = native().spirv_to_wgsl(data, portable)
+    if portable:
+        for ext in re.findall(r"^\s*enable\s+([\w, ]+);", code, re.M):
+            for e in (x.strip() for x in ext.split(",")):
+                if e and e not in _STANDARD_ENABLES:
+                    raise NotPortable(f"not expressible in portable WGSL: needs the wgpu-only extension '{e}'")
+        if req.stage == "vertex":
+            for sb in req.program.get("storage_buffers", []):
+                if "vertex" in sb.get("stages", []) and not sb.get("readonly", False):
+                    raise NotPortable(f"not expressible in portable WGSL: storage buffer '{sb['name']}' is "
+                                      "read_write in the vertex stage (WebGPU allows only read-only there)")
+    return Emitted(code=code, entry=req.program["stages"][req.stage]["entry"])
+
+
+def binding_table(program: dict, target) -> dict:
+    return {r["name"]: {"group": r["set"], "binding": r["binding"]} for r in _resources(program)}

@@ -1,0 +1,41 @@
+"""`spirv_cross_glsl` emitter: hub SPIR-V -> desktop GLSL or GLSL ES through SPIRV-Cross, then
+re-parsed by glslang as an independent check.
+
+Textures and samplers are combined (GLSL has no separate samplers); each pair becomes one
+`sampler2D` named after the source's combined sampler (or `TEX_SMP`) on texture unit = the pair's
+index in reflection's `texture_sampler_pairs`. Uniform block binding points = their slots; below
+GLSL 420 the code has no `layout(binding=…)` and the host sets them (pipeline.gl.json says how)."""
+from __future__ import annotations
+
+from . import EmitRequest, Emitted
+from .._native_loader import native
+
+
+def units(program: dict) -> list[tuple[str, str, int, str]]:
+    return [(p["texture"], p["sampler"], i, p["glsl_name"])
+            for i, p in enumerate(program.get("texture_sampler_pairs", []))]
+
+
+def emit(req: EmitRequest) -> Emitted:
+    opts = req.target.options
+    user = req.stage_options.get("glsl", set())
+    code, _pairs = native().spirv_to_glsl(
+        req.spirv, int(opts["version"]), bool(opts.get("es", False)),
+        fixup_clipspace=req.fixup["z"] == "to_minus_one_one" or "fixup_clipspace" in user,
+        flip_vert_y=req.fixup["flip_y"] or "flip_vert_y" in user,
+        units=units(req.program))
+    problem = native().glsl_check(code, req.stage)
+    if problem:
+        raise RuntimeError(f"glslang rejected the emitted {req.target.name} {req.stage} code: {problem.strip()}")
+    return Emitted(code=code, entry="main")
+
+
+def binding_table(program: dict, target) -> dict:
+    out: dict = {}
+    for r in program.get("uniform_blocks", []):
+        out[r["name"]] = {"binding": r["slot"]}
+    for r in program.get("storage_buffers", []):
+        out[r["name"]] = {"binding": r["slot"]}
+    for tex, smp, unit, name in units(program):
+        out[name] = {"unit": unit, "texture": tex, "sampler": smp}
+    return out

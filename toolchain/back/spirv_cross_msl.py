@@ -1,0 +1,56 @@
+"""`spirv_cross_msl` emitter: hub SPIR-V -> Metal Shading Language through SPIRV-Cross.
+
+Index spaces: uniform block slot N -> [[buffer(N)]], storage buffer slot N -> [[buffer(8+N)]],
+texture/storage image slot N -> [[texture(N)]], sampler slot N -> [[sampler(N)]]. Vertex buffers
+start at reflection's `msl_vertex_buffer_base` so they never collide with those."""
+from __future__ import annotations
+
+from . import EmitRequest, Emitted
+from .._native_loader import native
+
+UNIFORM_BUFFER_SLOTS = 8
+
+
+def msl_index(kind: str, slot: int) -> tuple[str, int]:
+    if kind == "uniform_blocks":
+        return "buffer", slot
+    if kind == "storage_buffers":
+        return "buffer", UNIFORM_BUFFER_SLOTS + slot
+    if kind == "samplers":
+        return "sampler", slot
+    return "texture", slot
+
+
+def _entries(program: dict):
+    for kind in ("uniform_blocks", "storage_buffers", "textures", "storage_images", "samplers"):
+        for r in program.get(kind, []):
+            yield kind, r
+
+
+def emit(req: EmitRequest) -> Emitted:
+    opts = req.target.options
+    version = str(getattr(req.options, "msl_version", None) or opts.get("version", "2.1"))
+    major, minor = (int(x) for x in version.split(".")[:2])
+    ios = bool(getattr(req.options, "msl_ios", False) or opts.get("ios", False))
+    user = req.stage_options.get("msl", set())
+    bindings = [(r["set"], r["binding"], msl_index(kind, r["slot"])[1]) for kind, r in _entries(req.program)]
+    code, entry = native().spirv_to_msl(
+        req.spirv, req.stage, (major, minor), ios,
+        fixup_clipspace=req.fixup["z"] == "to_zero_one" or "fixup_clipspace" in user,
+        flip_vert_y=req.fixup["flip_y"] or "flip_vert_y" in user,
+        bindings=bindings)
+    return Emitted(code=code, entry=entry)
+
+
+def binding_table(program: dict, target) -> dict:
+    out = {}
+    for kind, r in _entries(program):
+        space, index = msl_index(kind, r["slot"])
+        out[r["name"]] = {space: index}
+    return out
+
+
+def vertex_buffer_base(program: dict) -> int:
+    """First [[buffer(N)]] free for vertex buffers."""
+    slots = [UNIFORM_BUFFER_SLOTS + r["slot"] for r in program.get("storage_buffers", [])]
+    return max(slots, default=UNIFORM_BUFFER_SLOTS - 1) + 1

@@ -1,0 +1,82 @@
+"""The result of a compile: per program, per target, per stage code, plus reflection.
+
+`Bundle.write(out)` lays out the artifact directory described in docs/reflection.md, atomically."""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .atomic import atomic_dir
+
+REFLECTION_SCHEMA = "prism-reflection/1"
+MANIFEST_SCHEMA = "prism-manifest/1"
+
+
+@dataclass
+class StageOutput:
+    target: str
+    stage: str
+    code: str | bytes
+    entry: str
+    file: str  # path relative to the output directory
+
+
+@dataclass
+class ProgramBundle:
+    name: str
+    reflection: dict = field(default_factory=dict)
+    outputs: dict[str, dict[str, StageOutput]] = field(default_factory=dict)  # target -> stage -> output
+    descriptors: dict[str, dict] = field(default_factory=dict)  # api -> descriptor
+
+
+@dataclass
+class Bundle:
+    source: str
+    module: str
+    programs: dict[str, ProgramBundle]
+    options: dict
+    dependencies: list[str]
+    versions: dict
+    unit: Any = None  # the front end's SourceUnit (not serialised)
+    warnings: list = field(default_factory=list)
+
+    def reflection(self) -> dict:
+        """The reflection.json document."""
+        return {"schema": REFLECTION_SCHEMA, "source": self.source, "module": self.module,
+                "programs": {n: p.reflection for n, p in self.programs.items()}}
+
+    def manifest(self) -> dict:
+        progs = {}
+        for name, p in self.programs.items():
+            progs[name] = {
+                "targets": {t: {s: {"file": o.file, "entry": o.entry} for s, o in stages.items()}
+                            for t, stages in p.outputs.items()},
+                "descriptors": {api: f"{name}/pipeline.{api}.json" for api in p.descriptors},
+            }
+        return {"schema": MANIFEST_SCHEMA, "source": self.source, "module": self.module,
+                "options": self.options, "versions": self.versions, "dependencies": self.dependencies,
+                "programs": progs}
+
+    def files(self) -> dict[str, bytes]:
+        """Every output file, relative path -> content."""
+        out: dict[str, bytes] = {}
+        for name, p in self.programs.items():
+            for stages in p.outputs.values():
+                for o in stages.values():
+                    out[o.file] = o.code if isinstance(o.code, bytes) else o.code.encode()
+            for api, desc in p.descriptors.items():
+                out[f"{name}/pipeline.{api}.json"] = (json.dumps(desc, indent=2) + "\n").encode()
+        out["reflection.json"] = (json.dumps(self.reflection(), indent=2) + "\n").encode()
+        out["manifest.json"] = (json.dumps(self.manifest(), indent=2) + "\n").encode()
+        return out
+
+    def write(self, out_dir: str | Path) -> Path:
+        """Write the artifact directory atomically; returns its path."""
+        with atomic_dir(out_dir) as tmp:
+            for rel, data in self.files().items():
+                path = tmp / rel
+                path.parent.mkdir(parents=True, exist_ok=True)
+                path.write_bytes(data)
+        return Path(out_dir)

@@ -1,0 +1,76 @@
+"""`prism` command line. Each subcommand is a module in `toolchain/commands/` exposing
+`register(subparsers)` and `run(args) -> int`; heavy modules are imported only inside `run`.
+
+Errors reach the user as `FILE:LINE:COL: error: message` (or msvc / json), exit status 1, no traceback."""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+ORDER = ["compile", "validate", "matrix", "precision", "build"]
+
+
+def _command_names() -> list[str]:
+    import pkgutil
+
+    from . import commands
+
+    found = {m.name for m in pkgutil.iter_modules(commands.__path__) if not m.name.startswith("_")}
+    return [n for n in ORDER if n in found] + sorted(found - set(ORDER))
+
+
+def _versions() -> str:
+    from . import __version__
+
+    lines = [f"prism {__version__}"]
+    try:
+        from ._native_loader import native
+
+        v = native().versions()
+        lines += [f"  glslang {v['glslang']}", f"  SPIRV-Tools {v['spirv-tools']}",
+                  f"  SPIRV-Cross {v['spirv-cross']}", f"  naga {v['naga']}"]
+    except RuntimeError as exc:
+        lines.append(f"  (native core unavailable: {exc})")
+    return "\n".join(lines)
+
+
+class _VersionAction(argparse.Action):
+    def __init__(self, option_strings, dest, **kwargs):
+        super().__init__(option_strings, dest, nargs=0, help="show Prism and library versions")
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(_versions())
+        parser.exit(0)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="prism", description="Shader and pipeline cross-compiler, proven by rendering.")
+    parser.add_argument("--version", action=_VersionAction)
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in _command_names():
+        importlib.import_module(f"{__package__}.commands.{name}").register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not args.command:
+        parser.print_help()
+        return 2
+    from .errors import PrismError
+
+    errfmt = getattr(args, "errfmt", "gcc")
+    try:
+        return int(args.run(args) or 0)
+    except PrismError as exc:
+        for d in exc.diagnostics:
+            print(d.format(errfmt), file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Subcommands of `prism` (one module each)."""

@@ -1,0 +1,56 @@
+"""`prism compile`: sources -> every target, reflection, manifest (and descriptors)."""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def register(sub) -> None:
+    p = sub.add_parser("compile", help="compile a shader source to every target",
+                       description="Compile an annotated .glsl, a .wgsl, or Vulkan stage files "
+                                   "(.vert/.frag/.comp) to SPIR-V, GLSL, GLSL ES, WGSL and MSL.")
+    p.add_argument("sources", nargs="+", help="one source, or a .vert + .frag pair")
+    p.add_argument("-o", "--output", help="output directory (default: build/<name>/)")
+    p.add_argument("--targets", help="comma-separated targets (default: spirv,glsl330,glsl450,essl300,wgsl,msl)")
+    opt = p.add_mutually_exclusive_group()
+    opt.add_argument("-O", dest="optimize", action="store_const", const="O", default="O0",
+                     help="SPIR-V performance passes")
+    opt.add_argument("-Os", dest="optimize", action="store_const", const="Os", help="SPIR-V size passes")
+    opt.add_argument("-O0", dest="optimize", action="store_const", const="O0", help="no optimization (default)")
+    p.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]")
+    p.add_argument("-I", dest="include_dirs", action="append", default=[], metavar="DIR")
+    p.add_argument("--errfmt", choices=["gcc", "msvc", "json"], default="gcc")
+    p.add_argument("--spirv-version", default="1.3", choices=["1.0", "1.1", "1.2", "1.3", "1.4", "1.5", "1.6"])
+    p.add_argument("--vulkan-version", default="1.1", choices=["1.0", "1.1", "1.2", "1.3"])
+    p.add_argument("--msl-version", default="2.1")
+    p.add_argument("--msl-ios", action="store_true", help="MSL for iOS instead of macOS")
+    p.add_argument("--depfile", help="write a Make-format depfile (for Make, Ninja, CMake DEPFILE)")
+    p.add_argument("-q", "--quiet", action="store_true")
+    p.set_defaults(run=run)
+
+
+def parse_defines(items: list[str]) -> dict[str, str]:
+    out = {}
+    for item in items:
+        for part in item.split(":") if ":" in item and "=" not in item else [item]:
+            name, _, value = part.partition("=")
+            out[name.strip()] = value.strip() or "1"
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..build_one import compile_to_dir
+    from ..compiler import CompileOptions
+
+    options = CompileOptions(
+        targets=args.targets.split(",") if args.targets else None, optimize=args.optimize,
+        defines=parse_defines(args.defines), include_dirs=args.include_dirs,
+        spirv_version=args.spirv_version, vulkan_version=args.vulkan_version,
+        msl_version=args.msl_version, msl_ios=args.msl_ios)
+    sources = args.sources
+    out = args.output or str(Path("build") / Path(sources[0]).stem)
+    summary = compile_to_dir(sources, out, options, depfile=args.depfile, isolate=True)
+    if not args.quiet:
+        print(summary, file=sys.stderr)
+    return 0
