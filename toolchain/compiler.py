@@ -17,6 +17,7 @@ from .bundle import Bundle, ProgramBundle, StageOutput
 from .errors import Diagnostic, PrismError, error
 from .front import load_source
 from .front.model import ProgramSource, SourceUnit, StageSource
+from .hub.optimize import optimize
 from .hub.passes import Resource, classify_resources, remap_bindings
 from .hub.reflect import reflect_stage, struct_signature, vertex_format
 from .hub.spirv import Module, Op
@@ -120,7 +121,9 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
         except Exception as exc:  # noqa: BLE001 - library failures become located errors
             msg = str(exc)
             if msg.startswith("not expressible"):
-                raise error(st.file, _first_line(st), 1, f"target {t.name}: {msg}") from None
+                resource = getattr(exc, "resource", None)
+                f, ln = _declaration_line(st, resource) if resource else (st.file, _first_line(st))
+                raise error(f, ln, 1, f"target {t.name}: {msg}") from None
             raise error(st.file, _first_line(st), 1, f"target {t.name} ({stage}): {msg}") from None
         bundle.outputs.setdefault(t.name, {})[stage] = StageOutput(
             target=t.name, stage=stage, code=out.code, entry=out.entry,
@@ -165,7 +168,7 @@ def _glslang_diagnostics(log: str, st: StageSource) -> list[Diagnostic]:
 
 def _tidy(msg: str) -> str:
     msg = re.sub(r"\s+:\s+", ": ", msg.strip())
-    return msg.replace("'' : ", "").strip()
+    return re.sub(r"^'': ", "", msg).strip()
 
 
 def _declaration_line(st: StageSource, name: str) -> tuple[str, int]:
@@ -210,10 +213,11 @@ def _build_hub(unit: SourceUnit, prog: ProgramSource, defines: dict, options: Co
             st = prog.stages[stage]
             raise error(st.file, _first_line(st), 1, f"internal error: spirv-val rejected the hub SPIR-V of "
                                                        f"{stage} stage: {problem}")
-        if options.optimize in ("O", "Os"):
-            data = native().spirv_run_passes(data, ["-" + options.optimize], "vulkan" + options.vulkan_version)
         hub[stage] = data
-    reflection = _reflect_program(unit, prog, hub, slots, pairs)
+    reflection = _reflect_program(unit, prog, hub, slots, pairs)  # the layout as the source declares it
+    if options.optimize in ("O", "Os"):
+        hub = {stage: optimize(data, options.optimize, "vulkan" + options.vulkan_version)
+               for stage, data in hub.items()}
     return hub, reflection
 
 
@@ -288,8 +292,11 @@ def _split_combined(unit, prog, mods: dict[str, Module], resources, slots, optio
             samplers = [r for r in group if r.kind == "sampler"]
             if len(images) == 1 and len(samplers) == 1:
                 tex, smp = images[0], samplers[0]
-                if not tex.name:
-                    tex.name = next(n for n in combined)
+                # The SPIRV-Tools pass names the parts NAME_image / NAME_sampler: keep the source name.
+                for original in combined:
+                    if tex.name in (original, f"{original}_image") or smp.name == f"{original}_sampler":
+                        tex.name = original
+                        break
                 smp_name = f"{tex.name}_smp"
                 mod.set_name(smp.var_id, smp_name)
                 mod.set_name(tex.var_id, tex.name)

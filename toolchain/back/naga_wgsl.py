@@ -17,7 +17,11 @@ _STANDARD_ENABLES = {"f16", "clip_distances", "dual_source_blending", "subgroups
 
 
 class NotPortable(Exception):
-    """The shader needs something portable WGSL cannot express."""
+    """The shader needs something portable WGSL cannot express (`resource`: the one to blame)."""
+
+    def __init__(self, message: str, resource: str | None = None):
+        super().__init__(message)
+        self.resource = resource
 
 
 def emit(req: EmitRequest) -> Emitted:
@@ -37,7 +41,7 @@ def emit(req: EmitRequest) -> Emitted:
             for sb in req.program.get("storage_buffers", []):
                 if "vertex" in sb.get("stages", []) and not sb.get("readonly", False):
                     raise NotPortable(f"not expressible in portable WGSL: storage buffer '{sb['name']}' is "
-                                      "read_write in the vertex stage (WebGPU allows only read-only there)")
+                                      "read_write in the vertex stage (WebGPU allows only read-only there)", sb["name"])
     return Emitted(code=code, entry=req.program["stages"][req.stage]["entry"])
 
 

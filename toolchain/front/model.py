@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-STAGES = ("vertex", "fragment", "compute")
+STAGES = ("vertex", "fragment", "compute", "geometry")
 OPTION_TARGETS = ("glsl", "msl", "hlsl")
 
 

@@ -14,7 +14,7 @@ from ..errors import error
 from .annotated import read_utf8, split_lines
 from .model import ProgramSource, SourceUnit, StageSource, empty_options
 
-STAGE_EXTENSIONS = {".vert": "vertex", ".frag": "fragment", ".comp": "compute"}
+STAGE_EXTENSIONS = {".vert": "vertex", ".frag": "fragment", ".comp": "compute", ".geom": "geometry"}
 _VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version\b", re.M)
 
 
@@ -60,9 +60,9 @@ def load_stage_files(paths) -> SourceUnit:
     if "compute" in stages and len(stages) > 1:
         raise error(stages["compute"].file, 0, 0, "a .comp file cannot be combined with graphics stage files")
     stems = {_stem(p) for p in paths}
-    first = stages.get("vertex") or stages.get("compute") or stages["fragment"]
+    first = next(stages[s] for s in ("vertex", "compute", "geometry", "fragment") if s in stages)
     name = stems.pop() if len(stems) == 1 else _stem(first.file)
-    order = [s for s in ("vertex", "fragment", "compute") if s in stages]
+    order = [s for s in ("vertex", "geometry", "fragment", "compute") if s in stages]
     prog = ProgramSource(name, {s: stages[s] for s in order}, first.file, 1, [])
     return SourceUnit(
         path=first.file,

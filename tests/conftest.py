@@ -1,0 +1,38 @@
+"""Shared test helpers: run the real `prism` CLI in a subprocess, write sources into tmp dirs."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+SHADERS = ROOT / "shaders"
+
+
+def prism(*args: str, cwd: str | Path | None = None, timeout: float = 120, env: dict | None = None):
+    """Run `python -m toolchain.cli ARGS` and return the CompletedProcess (text mode)."""
+    full_env = dict(os.environ)
+    full_env["PYTHONPATH"] = str(ROOT) + os.pathsep + full_env.get("PYTHONPATH", "")
+    if env:
+        full_env.update(env)
+    return subprocess.run([sys.executable, "-m", "toolchain.cli", *map(str, args)], cwd=cwd or ROOT,
+                          capture_output=True, text=True, timeout=timeout, env=full_env)
+
+
+@pytest.fixture
+def write(tmp_path):
+    """write(name, text) -> Path: create a file under tmp_path (parents made)."""
+
+    def _write(name: str, text: str | bytes) -> Path:
+        p = tmp_path / name
+        p.parent.mkdir(parents=True, exist_ok=True)
+        if isinstance(text, bytes):
+            p.write_bytes(text)
+        else:
+            p.write_text(text)
+        return p
+
+    return _write

@@ -1,0 +1,64 @@
+"""What every descriptor emitter needs: the program's resources in slot order, stage lists,
+and the shader files/entries of the targets one API consumes."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .state import PipelineState
+
+STAGE_ORDER = ("vertex", "fragment", "compute")
+RESOURCE_KINDS = ("uniform_blocks", "storage_buffers", "textures", "storage_images", "samplers")
+
+
+@dataclass
+class EmitContext:
+    """Input of one emitter: the state, the program's reflection, and per target of this API
+    {stage: {"file", "entry"}}."""
+
+    state: PipelineState
+    reflection: dict
+    targets: dict[str, dict[str, dict]] = field(default_factory=dict)
+
+    @property
+    def target(self) -> str:
+        """The first (preferred) target of this API."""
+        return next(iter(self.targets))
+
+    def shaders(self, target: str | None = None) -> dict:
+        """{stage: {"file", "entry"}} of one target, stages in pipeline order."""
+        outs = self.targets[target or self.target]
+        return {s: dict(outs[s]) for s in sorted_stages(outs)}
+
+    def bindings(self, target: str | None = None) -> dict:
+        return self.reflection.get("bindings", {}).get(target or self.target, {})
+
+    def resources(self):
+        """(kind, entry) for every resource an entry point uses, in kind then slot order."""
+        for kind in RESOURCE_KINDS:
+            for r in self.reflection.get(kind, []):
+                if r.get("stages"):
+                    yield kind, r
+
+    def stages(self) -> list[str]:
+        return [s for s in STAGE_ORDER if s in self.reflection.get("stages", {})]
+
+    def clip(self, target: str | None = None) -> dict:
+        return self.reflection.get("clip_space", {}).get(target or self.target, {})
+
+    def front_face(self, target: str | None = None) -> str:
+        """The winding to hand this API: the declared one, mirrored when the target's code flips Y."""
+        front = self.state.front
+        if self.clip(target).get("flip_y"):
+            front = "cw" if front == "ccw" else "ccw"
+        return front
+
+
+def sorted_stages(stages) -> list[str]:
+    return [s for s in STAGE_ORDER if s in stages]
+
+
+def array_count(r: dict) -> int:
+    n = 1
+    for d in r.get("array", []) or []:
+        n *= max(int(d), 1)
+    return n

@@ -1,0 +1,114 @@
+"""pipeline.vulkan.json: the VkGraphicsPipelineCreateInfo subset, with Vulkan enum names.
+
+Vulkan has no defaults (every create-info field is meaningful), so every state is stated. The front
+face is the declared winding mirrored when the spirv target flips Y (reflection clip_space.spirv)."""
+from __future__ import annotations
+
+from ._common import EmitContext, array_count, sorted_stages
+from .state import VERTEX_FORMATS
+
+API = "vulkan"
+TARGETS = ("spirv",)
+
+TOPOLOGY = {"triangle_list": "VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST",
+            "triangle_strip": "VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP",
+            "line_list": "VK_PRIMITIVE_TOPOLOGY_LINE_LIST", "line_strip": "VK_PRIMITIVE_TOPOLOGY_LINE_STRIP",
+            "point_list": "VK_PRIMITIVE_TOPOLOGY_POINT_LIST"}
+CULL = {"none": "VK_CULL_MODE_NONE", "front": "VK_CULL_MODE_FRONT_BIT", "back": "VK_CULL_MODE_BACK_BIT"}
+FRONT = {"ccw": "VK_FRONT_FACE_COUNTER_CLOCKWISE", "cw": "VK_FRONT_FACE_CLOCKWISE"}
+COMPARE = {"never": "VK_COMPARE_OP_NEVER", "less": "VK_COMPARE_OP_LESS", "equal": "VK_COMPARE_OP_EQUAL",
+           "less_equal": "VK_COMPARE_OP_LESS_OR_EQUAL", "greater": "VK_COMPARE_OP_GREATER",
+           "not_equal": "VK_COMPARE_OP_NOT_EQUAL", "greater_equal": "VK_COMPARE_OP_GREATER_OR_EQUAL",
+           "always": "VK_COMPARE_OP_ALWAYS"}
+BLEND_FACTOR = {"zero": "ZERO", "one": "ONE", "src": "SRC_COLOR", "one-minus-src": "ONE_MINUS_SRC_COLOR",
+                "src-alpha": "SRC_ALPHA", "one-minus-src-alpha": "ONE_MINUS_SRC_ALPHA", "dst": "DST_COLOR",
+                "one-minus-dst": "ONE_MINUS_DST_COLOR", "dst-alpha": "DST_ALPHA",
+                "one-minus-dst-alpha": "ONE_MINUS_DST_ALPHA", "src-alpha-saturated": "SRC_ALPHA_SATURATE",
+                "constant": "CONSTANT_COLOR", "one-minus-constant": "ONE_MINUS_CONSTANT_COLOR"}
+BLEND_OP = {"add": "ADD", "subtract": "SUBTRACT", "reverse-subtract": "REVERSE_SUBTRACT", "min": "MIN",
+            "max": "MAX"}
+COLOR_FORMAT = {"r8unorm": "R8_UNORM", "rg8unorm": "R8G8_UNORM", "rgba8unorm": "R8G8B8A8_UNORM",
+                "rgba8unorm-srgb": "R8G8B8A8_SRGB", "bgra8unorm": "B8G8R8A8_UNORM",
+                "bgra8unorm-srgb": "B8G8R8A8_SRGB", "rgba8snorm": "R8G8B8A8_SNORM", "rgba8uint": "R8G8B8A8_UINT",
+                "rgba8sint": "R8G8B8A8_SINT", "r16float": "R16_SFLOAT", "rg16float": "R16G16_SFLOAT",
+                "rgba16float": "R16G16B16A16_SFLOAT", "r32float": "R32_SFLOAT", "rg32float": "R32G32_SFLOAT",
+                "rgba32float": "R32G32B32A32_SFLOAT", "r32uint": "R32_UINT", "r32sint": "R32_SINT",
+                "rgba32uint": "R32G32B32A32_UINT", "rgba32sint": "R32G32B32A32_SINT",
+                "rgb10a2unorm": "A2B10G10R10_UNORM_PACK32"}
+# depth24plus is D32_SFLOAT: the one 24+-bit depth format every Vulkan implementation (lavapipe,
+# AMD, NVIDIA, Intel) supports as an attachment (X8_D24 is optional).
+DEPTH_FORMAT = {"depth16unorm": "D16_UNORM", "depth24plus": "D32_SFLOAT",
+                "depth24plus-stencil8": "D32_SFLOAT_S8_UINT", "depth32float": "D32_SFLOAT",
+                "depth32float-stencil8": "D32_SFLOAT_S8_UINT"}
+DESCRIPTOR_TYPE = {"uniform_blocks": "VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER",
+                   "storage_buffers": "VK_DESCRIPTOR_TYPE_STORAGE_BUFFER",
+                   "textures": "VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE",
+                   "storage_images": "VK_DESCRIPTOR_TYPE_STORAGE_IMAGE",
+                   "samplers": "VK_DESCRIPTOR_TYPE_SAMPLER"}
+STAGE_BIT = {"vertex": "VK_SHADER_STAGE_VERTEX_BIT", "fragment": "VK_SHADER_STAGE_FRAGMENT_BIT",
+             "compute": "VK_SHADER_STAGE_COMPUTE_BIT"}
+COLOR_WRITE_ALL = ["VK_COLOR_COMPONENT_R_BIT", "VK_COLOR_COMPONENT_G_BIT", "VK_COLOR_COMPONENT_B_BIT",
+                   "VK_COLOR_COMPONENT_A_BIT"]
+_KIND_SUFFIX = {"float": "SFLOAT", "unorm": "UNORM", "snorm": "SNORM", "uint": "UINT", "sint": "SINT"}
+
+
+def vertex_format(fmt: str) -> str:
+    """WebGPU vertex format -> VkFormat name (float32x3 -> VK_FORMAT_R32G32B32_SFLOAT)."""
+    kind, bits, n = VERTEX_FORMATS[fmt]
+    return "VK_FORMAT_" + "".join(f"{c}{bits}" for c in "RGBA"[:n]) + "_" + _KIND_SUFFIX[kind]
+
+
+def stage_flags(stages) -> list[str]:
+    return [STAGE_BIT[s] for s in sorted_stages(stages)]
+
+
+def emit(ctx: EmitContext) -> dict:
+    st = ctx.state
+    bindings = ctx.bindings()
+    out: dict = {"program": st.program, "shaders": ctx.shaders()}
+    out["vertexInputState"] = {
+        "bindings": [{"binding": b.index, "stride": b.stride,
+                      "inputRate": "VK_VERTEX_INPUT_RATE_INSTANCE" if b.step == "instance"
+                      else "VK_VERTEX_INPUT_RATE_VERTEX"} for b in st.buffers],
+        "attributes": [{"location": a.location, "binding": a.buffer, "format": vertex_format(a.format),
+                        "offset": a.offset, "name": a.name} for a in st.attributes],
+    }
+    out["inputAssemblyState"] = {"topology": TOPOLOGY[st.topology], "primitiveRestartEnable": False}
+    out["rasterizationState"] = {"polygonMode": "VK_POLYGON_MODE_FILL", "cullMode": CULL[st.cull],
+                                 "frontFace": FRONT[ctx.front_face()], "lineWidth": 1.0}
+    out["multisampleState"] = {"rasterizationSamples": f"VK_SAMPLE_COUNT_{st.samples}_BIT"}
+    if st.depth_format is not None:
+        out["depthStencilState"] = {"depthTestEnable": st.depth != "always" or st.depth_write,
+                                    "depthWriteEnable": st.depth_write,
+                                    "depthCompareOp": COMPARE[st.depth]}
+    attachments = []
+    for t in st.targets:
+        a: dict = {"blendEnable": t.blend is not None}
+        if t.blend is not None:
+            (cs, cd, co), (as_, ad, ao) = t.blend.color, t.blend.alpha
+            a.update({"srcColorBlendFactor": "VK_BLEND_FACTOR_" + BLEND_FACTOR[cs],
+                      "dstColorBlendFactor": "VK_BLEND_FACTOR_" + BLEND_FACTOR[cd],
+                      "colorBlendOp": "VK_BLEND_OP_" + BLEND_OP[co],
+                      "srcAlphaBlendFactor": "VK_BLEND_FACTOR_" + BLEND_FACTOR[as_],
+                      "dstAlphaBlendFactor": "VK_BLEND_FACTOR_" + BLEND_FACTOR[ad],
+                      "alphaBlendOp": "VK_BLEND_OP_" + BLEND_OP[ao]})
+        a["colorWriteMask"] = list(COLOR_WRITE_ALL)
+        attachments.append(a)
+    out["colorBlendState"] = {"attachments": attachments}
+
+    sets: dict[int, list] = {}
+    for kind, r in ctx.resources():
+        b = bindings.get(r["name"], {"set": r.get("set", 0), "binding": r.get("binding", 0)})
+        sets.setdefault(b["set"], []).append({
+            "binding": b["binding"], "descriptorType": DESCRIPTOR_TYPE[kind], "descriptorCount": array_count(r),
+            "stageFlags": stage_flags(r["stages"]), "name": r["name"]})
+    top = max(sets, default=-1)
+    out["descriptorSetLayouts"] = [{"set": s, "bindings": sorted(sets.get(s, []), key=lambda e: e["binding"])}
+                                   for s in range(top + 1)]
+    out["pushConstantRanges"] = [{"stageFlags": stage_flags(p.get("stages", [])), "offset": 0,
+                                  "size": p["size"], "name": p.get("name", "")}
+                                 for p in ctx.reflection.get("push_constants", []) if p.get("stages")]
+    out["renderTargets"] = {"colorFormats": ["VK_FORMAT_" + COLOR_FORMAT[t.format] for t in st.targets],
+                            "depthFormat": "VK_FORMAT_" + DEPTH_FORMAT[st.depth_format]
+                            if st.depth_format else None}
+    return out
