@@ -1,6 +1,6 @@
 // Test program for the pipeline descriptors (tests/test_descriptors.py): per-instance data in a
-// second vertex buffer, alpha blending, a separate texture + sampler, and an input the vertex
-// stage declares but never reads (so it is not laid out).
+// second vertex buffer (one attribute as 4 x unorm8), alpha blending, a separate texture + sampler.
+// The test's mesh also provides normals, which this program never reads (a warning, not an error).
 @module instanced
 
 @pipeline instanced blend=alpha cull=back front=cw depth=less_equal depth_write=false
@@ -13,7 +13,6 @@ layout(binding=0) uniform Params {
 } params;
 in vec3 position;
 in vec2 uv;
-in vec3 normal;   // declared, never read
 in vec3 offset;   // per instance
 in vec4 tint;     // per instance, 4 x unorm8
 out vec2 v_uv;

@@ -47,10 +47,12 @@ def api_targets(target_names) -> dict[str, list[str]]:
 
 
 def build_descriptors(name: str, reflection: dict, outputs: dict[str, dict[str, dict]], *,
-                      program_file: str = "", program_line: int = 0) -> tuple[dict[str, dict], PipelineState]:
-    """Descriptors of one program. `outputs` = {target: {stage: {"file", "entry"}}}."""
+                      program_file: str = "", program_line: int = 0, read_inputs=None
+                      ) -> tuple[dict[str, dict], PipelineState]:
+    """Descriptors of one program. `outputs` = {target: {stage: {"file", "entry"}}}; `read_inputs`:
+    the vertex input names the vertex stage actually reads (None: all of reflection's)."""
     state = parse_state(name, reflection.get("pipeline", []), reflection, program_file=program_file,
-                        program_line=program_line)
+                        program_line=program_line, read_inputs=read_inputs)
     descriptors: dict[str, dict] = {}
     stages = reflection.get("stages", {})
     if "vertex" not in stages:
@@ -76,10 +78,46 @@ def attach_descriptors(bundle) -> None:
             except (KeyError, AttributeError):
                 pass
         descriptors, state = build_descriptors(name, prog.reflection, outputs, program_file=pfile,
-                                               program_line=pline)
+                                               program_line=pline, read_inputs=_read_inputs(bundle, name))
         prog.descriptors.update(descriptors)
         if state.warnings and hasattr(bundle, "warnings"):
             bundle.warnings.extend(state.warnings)
+
+
+def read_vertex_inputs(spirv: bytes) -> set[str]:
+    """Names of the Input variables (with a Location) that a vertex module's code reads."""
+    from ..hub.spirv import SC, Dec, Module
+
+    mod = Module.from_bytes(spirv)
+    used, names, decos = mod.used_ids(), mod.names(), mod.decorations()
+    return {names.get(v.operands[1], "") for v in mod.global_variables()
+            if v.operands[2] == SC.Input and Dec.Location in decos.get(v.operands[1], {})
+            and v.operands[1] in used}
+
+
+def _read_inputs(bundle, name: str) -> set[str] | None:
+    """Which vertex inputs the vertex stage reads: reflection's `used` flags when it has them, else
+    from the hub SPIR-V (the spirv target's output, or the vertex stage recompiled); None if unknown."""
+    prog = bundle.programs[name]
+    inputs = prog.reflection.get("vertex_inputs", [])
+    if inputs and all("used" in v for v in inputs):
+        return {v["name"] for v in inputs if v["used"]}
+    try:
+        spv = prog.outputs.get("spirv", {}).get("vertex")
+        if spv is not None and isinstance(spv.code, (bytes, bytearray)):
+            return read_vertex_inputs(bytes(spv.code))
+        unit = getattr(bundle, "unit", None)
+        if unit is None or unit.kind == "wgsl":
+            return None
+        from .._native_loader import native
+
+        st = unit.program(name).stages["vertex"]
+        opts = bundle.options or {}
+        data = native().glsl_to_spirv(st.glsl, "vertex", list((opts.get("defines") or {}).items()),
+                                      opts.get("vulkan_version", "1.1"), opts.get("spirv_version", "1.3"))
+        return read_vertex_inputs(bytes(data))
+    except Exception:  # noqa: BLE001 - unknown means "lay out every input reflection lists"
+        return None
 
 
 def _layout_names(desc: dict) -> list[str]:

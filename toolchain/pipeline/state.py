@@ -179,17 +179,20 @@ def _fits(fmt: str, base: str, comps: int) -> str | None:
     if base not in _FEEDS[kind]:
         need = {"float": "float32/float16/unorm/snorm", "float16_t": "float32/float16/unorm/snorm",
                 "int": "sint", "uint": "uint"}.get(base, "no")
-        return f"{kind} formats cannot feed a {base} input ({need} formats can)"
+        return f"{kind} formats cannot feed an input of base type {base} ({need} formats can)"
     if n <= comps or (bits < 32 and n == 4 and comps == 3):
         return None
     return f"{n} components do not fit a {comps}-component input"
 
 
-def parse_state(program: str, lines, reflection: dict, *, program_file: str = "", program_line: int = 0
-                ) -> PipelineState:
-    """Apply the program's `@pipeline` lines (in order) and resolve the vertex layout."""
+def parse_state(program: str, lines, reflection: dict, *, program_file: str = "", program_line: int = 0,
+                read_inputs=None) -> PipelineState:
+    """Apply the program's `@pipeline` lines (in order) and resolve the vertex layout.
+    `read_inputs`: names of the vertex inputs the vertex stage reads (None: all); the others are
+    declared but not laid out."""
     st = PipelineState(program=program)
-    inputs = {v["name"]: v for v in reflection.get("vertex_inputs", [])}
+    declared = {v["name"]: v for v in reflection.get("vertex_inputs", [])}
+    inputs = {n: v for n, v in declared.items() if read_inputs is None or n in read_inputs}
     outputs = sorted(reflection.get("fragment_outputs", []), key=lambda o: o["location"])
     depth_write: _Line | None = None
     color_formats: dict[int, tuple[str, _Line]] = {}
@@ -243,24 +246,28 @@ def parse_state(program: str, lines, reflection: dict, *, program_file: str = ""
                 raise _unknown(ln)
         elif (m := _ATTR.match(k)) is not None:
             name, sub = m.groups()
-            if name not in inputs:
+            if name not in declared:
                 known = ", ".join(inputs) or "none"
                 raise ln.fail(f"'{k}': the vertex stage of program '{program}' has no input '{name}' "
                               f"(inputs it reads: {known})")
+            if sub not in (None, "buffer"):
+                raise _unknown(ln)
+            if name not in inputs:
+                st.warnings.append(f"{ln.file}:{ln.line}:{ln.col}: warning: '{k}': the vertex stage of "
+                                   f"program '{program}' declares '{name}' but never reads it; "
+                                   f"it is not in the vertex layout")
             if sub is None:
                 fmt = ln.value.strip().lower()
                 if fmt not in VERTEX_FORMATS:
                     raise ln.fail(f"bad value '{ln.value}' for '{k}': expected a vertex format "
                                   f"({'|'.join(VERTEX_FORMATS)})")
-                inp = inputs[name]
+                inp = declared[name]
                 why = _fits(fmt, inp["base_type"], inp["components"])
                 if why:
                     raise ln.fail(f"'{k}={fmt}' does not fit input '{name}' of type {inp['type']}: {why}")
                 attr_format[name] = (fmt, ln)
-            elif sub == "buffer":
-                attr_buffer[name] = (_int(ln, 0, MAX_BUFFERS - 1), ln)
             else:
-                raise _unknown(ln)
+                attr_buffer[name] = (_int(ln, 0, MAX_BUFFERS - 1), ln)
         else:
             raise _unknown(ln)
 
@@ -302,6 +309,7 @@ def parse_state(program: str, lines, reflection: dict, *, program_file: str = ""
 
     # vertex layout
     buffers: dict[int, VertexBuffer] = {}
+    attr_buffer = {n: v for n, v in attr_buffer.items() if n in inputs}
     for name, inp in sorted(inputs.items(), key=lambda kv: kv[1]["location"]):
         fmt = attr_format.get(name, (inp.get("format"), None))[0]
         if fmt is None or fmt not in VERTEX_FORMATS:
