@@ -497,3 +497,17 @@ def test_vulkan_create_infos(cube, instanced):
     assert (att.blendEnable, att.srcColorBlendFactor, att.dstColorBlendFactor) == (
         vk.VK_TRUE, vk.VK_BLEND_FACTOR_SRC_ALPHA, vk.VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA)
     assert [len(s) for s in infos["descriptor_set_layout_bindings"]] == [1, 2]
+
+
+def test_every_corpus_program_gets_valid_descriptors():
+    """Also programs compiled per target variant (target_conditionals), whose reflection carries only
+    the first variant's bindings/clip_space: those are derived from the target profiles."""
+    for src in sorted((ROOT / "shaders").glob("*.glsl")):
+        bundle = compiled(src)
+        for name, prog in bundle.programs.items():
+            assert sorted(prog.descriptors) == ["gl", "metal", "vulkan", "webgpu"], (src, name)
+            for api, desc in prog.descriptors.items():
+                validate(api, desc)
+            if any(p["key"] == "cull" and p["value"] == "back" for p in prog.reflection["pipeline"]):
+                assert prog.descriptors["vulkan"]["rasterizationState"]["frontFace"] == "VK_FRONT_FACE_CLOCKWISE"
+                assert prog.descriptors["gl"]["state"]["glFrontFace"] == "GL_CCW"

@@ -57,7 +57,7 @@ def build_descriptors(name: str, reflection: dict, outputs: dict[str, dict[str, 
     stages = reflection.get("stages", {})
     if "vertex" not in stages:
         return descriptors, state  # compute programs have no render pipeline
-    compiled = [t for t in reflection.get("bindings", {}) if t in outputs] or list(outputs)
+    compiled = list(outputs)
     for api, targets in api_targets(compiled).items():
         ctx = EmitContext(state=state, reflection=reflection, targets={t: outputs[t] for t in targets})
         descriptors[api] = _emitter(api).emit(ctx)

@@ -30,7 +30,18 @@ class EmitContext:
         return {s: dict(outs[s]) for s in sorted_stages(outs)}
 
     def bindings(self, target: str | None = None) -> dict:
-        return self.reflection.get("bindings", {}).get(target or self.target, {})
+        t = target or self.target
+        table = self.reflection.get("bindings", {}).get(t)
+        if table is None:  # reflection lacks this target's table: derive it as the emitter does
+            try:
+                from ..back import emitter
+                from ..targets import all_targets
+
+                prof = all_targets()[t]
+                table = emitter(prof.emitter).binding_table(self.reflection, prof)
+            except Exception:  # noqa: BLE001
+                table = {}
+        return table
 
     def resources(self):
         """(kind, entry) for every resource an entry point uses, in kind then slot order."""
@@ -43,7 +54,16 @@ class EmitContext:
         return [s for s in STAGE_ORDER if s in self.reflection.get("stages", {})]
 
     def clip(self, target: str | None = None) -> dict:
-        return self.reflection.get("clip_space", {}).get(target or self.target, {})
+        t = target or self.target
+        clip = self.reflection.get("clip_space", {}).get(t)
+        if clip is None:  # derive from the target profile (sources use GL conventions: y up)
+            try:
+                from ..targets import all_targets
+
+                clip = {"flip_y": all_targets()[t].clip_space.get("y", "up") != "up"}
+            except Exception:  # noqa: BLE001
+                clip = {}
+        return clip
 
     def front_face(self, target: str | None = None) -> str:
         """The winding to hand this API: the declared one, mirrored when the target's code flips Y."""
