@@ -77,7 +77,7 @@ def test_cube_scene_block_offsets_agree_across_targets():
     offsets = {m["name"]: m["offset"] for m in block["members"]}
     assert offsets == {"model": 0, "view": 64, "projection": 128, "light_pos": 192, "time": 204,
                        "light_color": 208, "object_color": 224}
-    assert block["size"] == 236
+    assert block["size"] == 240  # 236 declared, rounded to std140's 16-byte alignment
     # WGSL as naga lays it out: same offsets (the cross-target layout check).
     from toolchain._native_loader import native
     layouts = dict(native().wgsl_layouts(prog.outputs["wgsl"]["vertex"].code))

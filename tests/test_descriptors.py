@@ -365,9 +365,8 @@ BAD = [
 def test_bad_pipeline_line_api(tmp_path, line, col, message):
     src = tmp_path / "bad.glsl"
     src.write_text(PROGRAM.format(line=line))
-    bundle = toolchain.compile(str(src), targets=["spirv", "glsl330"])
     with pytest.raises(PrismError) as ei:
-        attach_descriptors(bundle)
+        toolchain.compile(str(src), targets=["spirv", "glsl330"])  # compile() attaches descriptors
     (d,) = ei.value.diagnostics
     assert (d.file, d.line, d.col, d.severity) == (str(src), 12, col, "error")
     assert message in d.message

@@ -16,13 +16,16 @@ __all__ = ["compile", "CompileOptions", "PrismError", "__version__"]
 
 
 def compile(source, targets=None, **options):  # noqa: A001 - the natural name for this API
-    """Compile one source (path, or a list of stage-file paths) to a `Bundle`.
+    """Compile one source (path, or a list of stage-file paths) to a `Bundle` with its pipeline
+    descriptors (`bundle.programs[NAME].descriptors[API]`).
 
     Keyword options are those of `toolchain.compiler.CompileOptions` (optimize, defines,
     include_dirs, spirv_version, vulkan_version, msl_version, msl_ios)."""
-    from .compiler import CompileOptions, compile_source
+    from .build_one import compile_bundle
+    from .compiler import CompileOptions
 
-    return compile_source(source, CompileOptions(targets=targets, **options))
+    sources = list(source) if isinstance(source, (list, tuple)) else [str(source)]
+    return compile_bundle(sources, CompileOptions(targets=targets, **options))
 
 
 def __getattr__(name):

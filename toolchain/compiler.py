@@ -18,7 +18,7 @@ from .errors import Diagnostic, PrismError, error
 from .front import load_source
 from .front.model import ProgramSource, SourceUnit, StageSource
 from .hub.optimize import optimize
-from .hub.passes import Resource, classify_resources, remap_bindings
+from .hub.passes import Resource, classify_resources, remap_bindings, strip_unused_inputs
 from .hub.reflect import reflect_stage, struct_signature, vertex_format
 from .hub.spirv import Module, Op
 
@@ -95,10 +95,13 @@ def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, optio
             t = group[0]
             defines.update({t.sokol_define: "1", t.define: "1"} if t.sokol_define else {t.define: "1"})
         hub, reflection = _build_hub(unit, prog, defines, options)
-        if not bundle.reflection:
-            bundle.reflection = reflection
         for t in group:
             _emit_target(unit, prog, t, hub, reflection, options, bundle)
+        if not bundle.reflection:
+            bundle.reflection = reflection
+        else:  # another variant of the same program: same resources, more targets
+            bundle.reflection["bindings"].update(reflection["bindings"])
+            bundle.reflection["clip_space"].update(reflection["clip_space"])
     bundle.reflection["pipeline"] = [
         {"key": p.key, "value": p.value, "file": p.file, "line": p.line, "col": p.col} for p in prog.pipeline]
     return bundle
@@ -198,6 +201,8 @@ def _build_hub(unit: SourceUnit, prog: ProgramSource, defines: dict, options: Co
     else:
         spv = {stage: _glslang(st, defines, options) for stage, st in prog.stages.items()}
     mods = {stage: Module.from_bytes(b) for stage, b in spv.items()}
+    if "vertex" in mods:
+        strip_unused_inputs(mods["vertex"])  # attributes never read are in no target and no layout
     resources = {stage: classify_resources(m) for stage, m in mods.items()}
     slots = _assign_slots(unit, prog, resources)
     if unit.kind == "annotated":
@@ -387,7 +392,10 @@ def _resource_entry(unit: SourceUnit, res: dict, slots) -> dict:
     item = {"name": res["name"], "slot": slots.get((SPACE[kind], res["name"]), res["binding"]),
             "set": res["set"], "binding": res["binding"], "stages": []}
     if kind in ("uniform_block", "storage_buffer"):
-        item.update({"instance": res.get("instance", ""), "size": res["size"], "members": res["members"]})
+        size = res["size"]
+        if kind == "uniform_block":  # std140: a block's size rounds up to its 16-byte alignment
+            size = (size + 15) // 16 * 16
+        item.update({"instance": res.get("instance", ""), "size": size, "members": res["members"]})
         if kind == "storage_buffer":
             item["readonly"] = res.get("readonly", False)
     elif kind in ("texture", "storage_image"):

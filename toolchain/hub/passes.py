@@ -172,3 +172,30 @@ def clip_space_fixup(mod: Module, *, flip_y: bool, z: str | None) -> bool:
         out.append(ins)
     mod.instructions = out
     return True
+
+
+def strip_unused_inputs(mod: Module) -> list[str]:
+    """Remove vertex inputs the entry point never reads (variable, names, decorations, interface
+    entry), so no target declares them and no vertex layout needs them. Returns their names."""
+    if not any(e[0] == "vertex" for e in mod.entry_points()):
+        return []
+    decos = mod.decorations()
+    names = mod.names()
+    used = mod.used_ids()
+    dead = {v.operands[1] for v in mod.global_variables()
+            if v.operands[2] == SC.Input and Dec.BuiltIn not in decos.get(v.operands[1], {})
+            and v.operands[1] not in used}
+    if not dead:
+        return []
+    kept = []
+    for ins in mod.instructions:
+        if ins.opcode == Op.Variable and ins.operands[1] in dead:
+            continue
+        if ins.opcode in (Op.Name, Op.Decorate) and ins.operands[0] in dead:
+            continue
+        if ins.opcode == Op.EntryPoint:
+            _, after = ins.string_at(2)
+            ins.operands[after:] = [i for i in ins.operands[after:] if i not in dead]
+        kept.append(ins)
+    mod.instructions = kept
+    return sorted(names.get(d, f"_{d}") for d in dead)
