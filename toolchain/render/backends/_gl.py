@@ -24,3 +24,105 @@ def gl_info(ctx) -> dict:
     info = ctx.info
     return {"device": info.get("GL_RENDERER", ""), "driver": f"{info.get('GL_VENDOR', '')} {info.get('GL_VERSION', '')}".strip(),
             "api_version": f"{ctx.version_code // 100}.{ctx.version_code % 100 // 10}"}
+
+
+# --------------------------------------------------------------------------- draw (shared by osmesa and egl)
+def draw(ctx, job, info: dict, init_ms: float) -> dict:
+    """Render `job` (a `_draw.DrawJob` for pipeline.gl.json) on the moderngl context `ctx`.
+
+    Everything comes from the descriptor through `toolchain.descriptors`: the vertex-array layout
+    (`moderngl_vertex_layout`), the render state (`gl_state`), uniform block bindings
+    (`uniformBlocks`) and texture units (`textures`); the buffers are packed to the descriptor's
+    attribute offsets/strides. Returns the draw result dict."""
+    import moderngl
+
+    from toolchain import descriptors
+    from toolchain.render.backends._draw import Timer, layout_from_gl
+    from toolchain.render.compare import write_png
+
+    desc = job.descriptor
+    fb = desc.get("framebuffer", {})
+    cfmt = fb.get("colorFormats", ["GL_RGBA8"])
+    if cfmt != ["GL_RGBA8"]:
+        raise ValueError(f"{job.renderer}: only one GL_RGBA8 colour target is supported, the descriptor has {cfmt}")
+    w, h = job.width, job.height
+    tm = Timer()
+    fbo = create_target(ctx, w, h, depth=bool(fb.get("depthFormat")))
+    prog = ctx.program(vertex_shader=job.source("vertex"), fragment_shader=job.source("fragment"))
+    members = set(prog)
+    # uniform blocks at the descriptor's binding points (glUniformBlockBinding)
+    ubos = []
+    for ub in desc.get("uniformBlocks", []):
+        blk = job.block(ub["name"])
+        if blk is None:
+            raise ValueError(f"pipeline.gl.json names uniform block {ub['name']!r}, the reflection has none")
+        if ub["name"] in members:
+            prog[ub["name"]].binding = int(ub["binding"])
+        else:
+            job.warnings.append(f"uniform block {ub['name']} is not active in the linked {job.target} program")
+        ubos.append((blk["name"], int(ub["binding"]), ctx.buffer(reserve=max(16, -(-int(blk["size"]) // 16) * 16))))
+    # textures on the descriptor's units
+    textures = []
+    for t in desc.get("textures", []):
+        if t.get("target", "GL_TEXTURE_2D") != "GL_TEXTURE_2D":
+            raise ValueError(f"{job.renderer}: texture target {t['target']} is not supported")
+        pix = job.texture(t["texture"])
+        tex = ctx.texture((pix.shape[1], pix.shape[0]), 4, np.ascontiguousarray(pix).tobytes())
+        filt = moderngl.NEAREST if t.get("sampler_type", job.sampler_type(t.get("sampler", ""))) == "nonfiltering" \
+            else moderngl.LINEAR
+        tex.filter = (filt, filt)
+        tex.repeat_x = tex.repeat_y = True
+        unit = int(t["unit"])
+        if t["uniform"] in members:
+            prog[t["uniform"]].value = unit
+        textures.append((tex, unit))
+    # vertex buffers exactly as the descriptor lays them out
+    layout = descriptors.moderngl_vertex_layout(desc)
+    data = job.vertex_buffers(layout_from_gl(desc))
+    vbos = {i: ctx.buffer(data[i]) for i in data}
+    content = [(vbos[i], fmt, *names) for i, fmt, names, _inst in layout]
+    ibo = ctx.buffer(job.index_bytes) if job.indexed else None
+    vao = ctx.vertex_array(prog, content, index_buffer=ibo,
+                           index_element_size=(4 if job.indexed and job.index_format == "uint32" else 2))
+    st = descriptors.gl_state(desc)
+
+    def frame(t: float) -> np.ndarray:
+        ub = job.uniform_data(t)
+        for name, binding, buf in ubos:
+            buf.write(ub[name])
+            buf.bind_to_uniform_block(binding)
+        for tex, unit in textures:
+            tex.use(location=unit)
+        fbo.depth_mask = True
+        fbo.use()
+        fbo.clear(*job.clear, depth=1.0)
+        ctx.enable_only(st["enable_flags"])
+        ctx.cull_face = st["cull_face"]
+        ctx.front_face = st["front_face"]
+        ctx.depth_func = st["depth_func"]
+        ctx.blend_equation = st["blend_equation"]
+        ctx.blend_func = st["blend_func"]
+        fbo.depth_mask = st["depth_mask"]
+        fbo.use()
+        vao.render(mode=st["mode"], vertices=job.vertex_count, instances=job.instance_count)
+        return readback(fbo, w, h)
+
+    # Mesa compiles the shader variants at the first draw: one warm-up draw belongs to pipeline creation
+    frame(job.frames[0] if job.frames else 0.0)
+    pipeline_ms = tm.ms()
+
+    images, frames_ms = [], []
+    for i, t in enumerate(job.frames):
+        tm.ms()
+        img = frame(t)
+        frames_ms.append(tm.ms())
+        path = job.image_path(i)
+        write_png(path, img)
+        images.append(path)
+    for obj in [vao, prog, fbo, *vbos.values(), *(b for _n, _b, b in ubos), *(t for t, _u in textures)] + \
+            ([ibo] if ibo else []):
+        try:
+            obj.release()
+        except Exception:  # noqa: BLE001
+            pass
+    return job.result(info, init_ms, pipeline_ms, frames_ms, images, pipeline_includes_warmup_draw=True)

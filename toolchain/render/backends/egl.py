@@ -92,4 +92,19 @@ def render(request: dict) -> dict:
             return {**_info(ctx, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}
         finally:
             ctx.release()
-    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear)")
+    if op == "draw":
+        from toolchain.render.backends._draw import load_job
+        job = load_job(request, NAME, "gl", TARGETS)
+        t0 = time.perf_counter()
+        ctx = _create_context()
+        init_ms = (time.perf_counter() - t0) * 1000.0
+        try:
+            info = _info(ctx, init_ms)
+            if job.target == "essl300":
+                # `#version 300 es` sources compiled by the desktop core context (GL_ARB_ES3_compatibility)
+                info["essl_context"] = ("desktop GL core + GL_ARB_ES3_compatibility" if
+                                        "GL_ARB_ES3_compatibility" in ctx.extensions else "desktop GL core")
+            return _gl.draw(ctx, job, info, init_ms)
+        finally:
+            ctx.release()
+    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear, draw)")

@@ -165,7 +165,7 @@ class Target:
     color_format: int
 
 
-def _create_target(ctx: VkContext, w: int, h: int, *, depth: bool = True) -> Target:
+def _create_target(ctx: VkContext, w: int, h: int, *, depth: bool = True, depth_format: int | None = None) -> Target:
     vk = ctx.vk
     cf = vk.VK_FORMAT_R8G8B8A8_UNORM
     color = ctx.create_image(w, h, cf, vk.VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | vk.VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
@@ -178,8 +178,11 @@ def _create_target(ctx: VkContext, w: int, h: int, *, depth: bool = True) -> Tar
     dimg = None
     depth_ref = None
     if depth:
-        df = vk.VK_FORMAT_D32_SFLOAT
-        dimg = ctx.create_image(w, h, df, vk.VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, vk.VK_IMAGE_ASPECT_DEPTH_BIT)
+        df = vk.VK_FORMAT_D32_SFLOAT if depth_format is None else depth_format
+        daspect = vk.VK_IMAGE_ASPECT_DEPTH_BIT
+        if df in (vk.VK_FORMAT_D24_UNORM_S8_UINT, vk.VK_FORMAT_D32_SFLOAT_S8_UINT, vk.VK_FORMAT_D16_UNORM_S8_UINT):
+            daspect |= vk.VK_IMAGE_ASPECT_STENCIL_BIT
+        dimg = ctx.create_image(w, h, df, vk.VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, daspect)
         attachments.append(vk.VkAttachmentDescription(
             format=df, samples=vk.VK_SAMPLE_COUNT_1_BIT, loadOp=vk.VK_ATTACHMENT_LOAD_OP_CLEAR,
             storeOp=vk.VK_ATTACHMENT_STORE_OP_DONT_CARE, stencilLoadOp=vk.VK_ATTACHMENT_LOAD_OP_DONT_CARE,
@@ -281,4 +284,239 @@ def render(request: dict) -> dict:
             return {**_info(ctx, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}
         finally:
             ctx.destroy()
-    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear)")
+    if op == "draw":
+        from toolchain.render.backends._draw import load_job
+        job = load_job(request, NAME, "vulkan", TARGETS)
+        t0 = time.perf_counter()
+        ctx = _create_context()
+        init_ms = (time.perf_counter() - t0) * 1000.0
+        try:
+            return _draw(ctx, job, init_ms)
+        finally:
+            ctx.vk.vkDeviceWaitIdle(ctx.device)
+            ctx.destroy()
+    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear, draw)")
+
+
+# --------------------------------------------------------------------------- draw
+def _write_memory(ctx: VkContext, mem, data: bytes, offset: int = 0) -> None:
+    vk = ctx.vk
+    ptr = vk.vkMapMemory(ctx.device, mem, offset, len(data), 0)
+    vk.ffi.memmove(ptr, data, len(data))
+    vk.vkUnmapMemory(ctx.device, mem)
+
+
+def _host_buffer(ctx: VkContext, data: bytes | None, size: int, usage: int):
+    vk = ctx.vk
+    buf, mem = ctx.create_buffer(max(size, 4), usage, vk.VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT
+                                 | vk.VK_MEMORY_PROPERTY_HOST_COHERENT_BIT)
+    ctx._destroy += [(vk.vkFreeMemory, mem), (vk.vkDestroyBuffer, buf)]
+    if data:
+        _write_memory(ctx, mem, data)
+    return buf, mem
+
+
+def _upload_texture(ctx: VkContext, pixels: np.ndarray):
+    """An R8G8B8A8_UNORM sampled image holding `pixels` (H, W, 4), in SHADER_READ_ONLY_OPTIMAL."""
+    vk = ctx.vk
+    h, w = pixels.shape[:2]
+    data = np.ascontiguousarray(pixels, dtype=np.uint8).tobytes()
+    img, mem, view = ctx.create_image(w, h, vk.VK_FORMAT_R8G8B8A8_UNORM,
+                                      vk.VK_IMAGE_USAGE_SAMPLED_BIT | vk.VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                      vk.VK_IMAGE_ASPECT_COLOR_BIT)
+    ctx._destroy += [(vk.vkFreeMemory, mem), (vk.vkDestroyImage, img), (vk.vkDestroyImageView, view)]
+    staging, smem = ctx.create_buffer(len(data), vk.VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                      vk.VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | vk.VK_MEMORY_PROPERTY_HOST_COHERENT_BIT)
+    _write_memory(ctx, smem, data)
+    rng = vk.VkImageSubresourceRange(aspectMask=vk.VK_IMAGE_ASPECT_COLOR_BIT, baseMipLevel=0, levelCount=1,
+                                     baseArrayLayer=0, layerCount=1)
+
+    def barrier(cmd, old, new, src_access, dst_access, src_stage, dst_stage):
+        vk.vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, None, 0, None, 1, [vk.VkImageMemoryBarrier(
+            srcAccessMask=src_access, dstAccessMask=dst_access, oldLayout=old, newLayout=new,
+            srcQueueFamilyIndex=vk.VK_QUEUE_FAMILY_IGNORED, dstQueueFamilyIndex=vk.VK_QUEUE_FAMILY_IGNORED,
+            image=img, subresourceRange=rng)])
+
+    def record(cmd):
+        barrier(cmd, vk.VK_IMAGE_LAYOUT_UNDEFINED, vk.VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+                vk.VK_ACCESS_TRANSFER_WRITE_BIT, vk.VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, vk.VK_PIPELINE_STAGE_TRANSFER_BIT)
+        vk.vkCmdCopyBufferToImage(cmd, staging, img, vk.VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, [vk.VkBufferImageCopy(
+            bufferOffset=0, bufferRowLength=0, bufferImageHeight=0,
+            imageSubresource=vk.VkImageSubresourceLayers(aspectMask=vk.VK_IMAGE_ASPECT_COLOR_BIT, mipLevel=0,
+                                                         baseArrayLayer=0, layerCount=1),
+            imageOffset=vk.VkOffset3D(0, 0, 0), imageExtent=vk.VkExtent3D(w, h, 1))])
+        barrier(cmd, vk.VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                vk.VK_ACCESS_TRANSFER_WRITE_BIT, vk.VK_ACCESS_SHADER_READ_BIT, vk.VK_PIPELINE_STAGE_TRANSFER_BIT,
+                vk.VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | vk.VK_PIPELINE_STAGE_VERTEX_SHADER_BIT)
+    try:
+        ctx.submit(record)
+    finally:
+        vk.vkDestroyBuffer(ctx.device, staging, None)
+        vk.vkFreeMemory(ctx.device, smem, None)
+    return view
+
+
+def _draw(ctx: VkContext, job, init_ms: float) -> dict:
+    """Render a `_draw.DrawJob` from the SPIR-V + pipeline.vulkan.json (via `descriptors.vulkan_create_infos`)."""
+    from toolchain import descriptors
+    from toolchain.render.backends._draw import Timer, layout_from_vulkan
+    from toolchain.render.compare import write_png
+
+    vk = ctx.vk
+    dev = ctx.device
+    desc = job.descriptor
+    d = ctx._destroy
+    tm = Timer()
+    infos = descriptors.vulkan_create_infos(desc, vk)
+    if infos["color_formats"] != [vk.VK_FORMAT_R8G8B8A8_UNORM]:
+        raise ValueError(f"lavapipe: only one R8G8B8A8_UNORM colour target is supported, the descriptor has "
+                         f"{desc['renderTargets']['colorFormats']}")
+    w, h = job.width, job.height
+    target = _create_target(ctx, w, h, depth=infos["depth_format"] is not None, depth_format=infos["depth_format"])
+
+    modules = {}
+    for stage in ("vertex", "fragment"):
+        code = job.binary(stage)
+        modules[stage] = vk.vkCreateShaderModule(dev, vk.VkShaderModuleCreateInfo(codeSize=len(code), pCode=code), None)
+        d.append((vk.vkDestroyShaderModule, modules[stage]))
+
+    # descriptor set layouts, by set number (gaps filled with empty layouts)
+    by_set = {layout["set"]: (layout, info, binds) for layout, info, binds in
+              zip(desc["descriptorSetLayouts"], infos["descriptor_set_layouts"], infos["descriptor_set_layout_bindings"])}
+    nsets = max(by_set, default=-1) + 1
+    set_layouts = []
+    for s in range(nsets):
+        info = by_set[s][1] if s in by_set else vk.VkDescriptorSetLayoutCreateInfo(bindingCount=0, pBindings=None)
+        set_layouts.append(vk.vkCreateDescriptorSetLayout(dev, info, None))
+        d.append((vk.vkDestroyDescriptorSetLayout, set_layouts[-1]))
+    pcr = infos["push_constant_ranges"]
+    playout = vk.vkCreatePipelineLayout(dev, vk.VkPipelineLayoutCreateInfo(
+        setLayoutCount=len(set_layouts), pSetLayouts=set_layouts or None,
+        pushConstantRangeCount=len(pcr), pPushConstantRanges=pcr or None), None)
+    d.append((vk.vkDestroyPipelineLayout, playout))
+
+    stages = [vk.VkPipelineShaderStageCreateInfo(stage=flag, module=modules[st], pName=job.entry(st))
+              for st, flag in (("vertex", vk.VK_SHADER_STAGE_VERTEX_BIT), ("fragment", vk.VK_SHADER_STAGE_FRAGMENT_BIT))]
+    viewport_state = vk.VkPipelineViewportStateCreateInfo(viewportCount=1, scissorCount=1)
+    dynamic = vk.VkPipelineDynamicStateCreateInfo(dynamicStateCount=2, pDynamicStates=[
+        vk.VK_DYNAMIC_STATE_VIEWPORT, vk.VK_DYNAMIC_STATE_SCISSOR])
+    pipeline = vk.vkCreateGraphicsPipelines(dev, None, 1, [vk.VkGraphicsPipelineCreateInfo(
+        stageCount=len(stages), pStages=stages, pVertexInputState=infos["vertex_input_state"],
+        pInputAssemblyState=infos["input_assembly_state"], pViewportState=viewport_state,
+        pRasterizationState=infos["rasterization_state"], pMultisampleState=infos["multisample_state"],
+        pDepthStencilState=infos["depth_stencil_state"], pColorBlendState=infos["color_blend_state"],
+        pDynamicState=dynamic, layout=playout, renderPass=target.render_pass, subpass=0)], None)[0]
+    d.append((vk.vkDestroyPipeline, pipeline))
+
+    # resources named by the descriptor set layouts
+    counts: dict[int, int] = {}
+    for layout, _i, _b in by_set.values():
+        for b in layout["bindings"]:
+            t = getattr(vk, b["descriptorType"])
+            counts[t] = counts.get(t, 0) + int(b["descriptorCount"])
+    pool = None
+    sets = []
+    if nsets:
+        sizes = [vk.VkDescriptorPoolSize(type=t, descriptorCount=n) for t, n in counts.items()]
+        pool = vk.vkCreateDescriptorPool(dev, vk.VkDescriptorPoolCreateInfo(
+            maxSets=nsets, poolSizeCount=len(sizes), pPoolSizes=sizes or None), None)
+        d.append((vk.vkDestroyDescriptorPool, pool))
+        sets = vk.vkAllocateDescriptorSets(dev, vk.VkDescriptorSetAllocateInfo(
+            descriptorPool=pool, descriptorSetCount=nsets, pSetLayouts=set_layouts))
+    ubos = []   # (block name, memory)
+    writes = []
+    keep = []   # keep cffi structures alive until vkUpdateDescriptorSets
+    for s, (layout, _i, _b) in sorted(by_set.items()):
+        for b in layout["bindings"]:
+            dtype = b["descriptorType"]
+            name = b.get("name", "")
+            info_kw = {}
+            if dtype == "VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER":
+                blk = job.block(name)
+                if blk is None:
+                    raise ValueError(f"pipeline.vulkan.json set {s} binding {b['binding']} names uniform block "
+                                     f"{name!r}; the reflection has none")
+                size = -(-int(blk["size"]) // 16) * 16
+                buf, mem = _host_buffer(ctx, None, size, vk.VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT)
+                ubos.append((blk["name"], mem))
+                info_kw["pBufferInfo"] = [vk.VkDescriptorBufferInfo(buffer=buf, offset=0, range=size)]
+            elif dtype == "VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE":
+                view = _upload_texture(ctx, job.texture(name))
+                info_kw["pImageInfo"] = [vk.VkDescriptorImageInfo(
+                    imageView=view, imageLayout=vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)]
+            elif dtype == "VK_DESCRIPTOR_TYPE_SAMPLER":
+                filt = vk.VK_FILTER_NEAREST if job.sampler_type(name) == "nonfiltering" else vk.VK_FILTER_LINEAR
+                rep = vk.VK_SAMPLER_ADDRESS_MODE_REPEAT
+                smp = vk.vkCreateSampler(dev, vk.VkSamplerCreateInfo(
+                    magFilter=filt, minFilter=filt, mipmapMode=vk.VK_SAMPLER_MIPMAP_MODE_NEAREST, addressModeU=rep,
+                    addressModeV=rep, addressModeW=rep, mipLodBias=0.0, anisotropyEnable=vk.VK_FALSE,
+                    maxAnisotropy=1.0, compareEnable=vk.VK_FALSE, compareOp=vk.VK_COMPARE_OP_ALWAYS, minLod=0.0,
+                    maxLod=0.25, borderColor=vk.VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK,
+                    unnormalizedCoordinates=vk.VK_FALSE), None)
+                d.append((vk.vkDestroySampler, smp))
+                info_kw["pImageInfo"] = [vk.VkDescriptorImageInfo(sampler=smp)]
+            else:
+                raise ValueError(f"lavapipe: descriptor type {dtype} ({name}) is not supported by the draw op")
+            keep.append(info_kw)
+            writes.append(vk.VkWriteDescriptorSet(dstSet=sets[s], dstBinding=b["binding"], dstArrayElement=0,
+                                                  descriptorCount=1, descriptorType=getattr(vk, dtype), **info_kw))
+    if writes:
+        vk.vkUpdateDescriptorSets(dev, len(writes), writes, 0, None)
+
+    # vertex + index buffers exactly as the descriptor lays them out
+    vdata = job.vertex_buffers(layout_from_vulkan(desc))
+    vbufs = {i: _host_buffer(ctx, data, len(data), vk.VK_BUFFER_USAGE_VERTEX_BUFFER_BIT)[0] for i, data in vdata.items()}
+    ibuf = None
+    if job.indexed:
+        ib = job.index_bytes
+        ibuf = _host_buffer(ctx, ib, len(ib), vk.VK_BUFFER_USAGE_INDEX_BUFFER_BIT)[0]
+        itype = vk.VK_INDEX_TYPE_UINT32 if job.index_format == "uint32" else vk.VK_INDEX_TYPE_UINT16
+    push = [(p, job.push_constant_blocks()[k]["name"]) for k, p in enumerate(desc.get("pushConstantRanges", []))
+            if k < len(job.push_constant_blocks())]
+
+    def frame(t: float) -> np.ndarray:
+        ub = job.uniform_data(t)
+        for name, mem in ubos:
+            _write_memory(ctx, mem, ub[name])
+
+        def record(cmd):
+            begin_render_pass(ctx, cmd, target, job.clear)
+            vk.vkCmdBindPipeline(cmd, vk.VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline)
+            vk.vkCmdSetViewport(cmd, 0, 1, [vk.VkViewport(x=0.0, y=0.0, width=float(w), height=float(h),
+                                                          minDepth=0.0, maxDepth=1.0)])
+            vk.vkCmdSetScissor(cmd, 0, 1, [vk.VkRect2D(offset=vk.VkOffset2D(0, 0), extent=vk.VkExtent2D(w, h))])
+            if sets:
+                vk.vkCmdBindDescriptorSets(cmd, vk.VK_PIPELINE_BIND_POINT_GRAPHICS, playout, 0, len(sets), sets, 0, None)
+            for rng, name in push:
+                data = ub[name][rng["offset"]:rng["offset"] + rng["size"]]
+                flags = 0
+                for f in rng["stageFlags"]:
+                    flags |= getattr(vk, f)
+                vk.vkCmdPushConstants(cmd, playout, flags, rng["offset"], len(data), vk.ffi.new("char[]", data))
+            for idx in sorted(vbufs):
+                vk.vkCmdBindVertexBuffers(cmd, idx, 1, [vbufs[idx]], [0])
+            if ibuf is not None:
+                vk.vkCmdBindIndexBuffer(cmd, ibuf, 0, itype)
+                vk.vkCmdDrawIndexed(cmd, job.vertex_count, job.instance_count, 0, 0, 0)
+            else:
+                vk.vkCmdDraw(cmd, job.vertex_count, job.instance_count, 0, 0)
+            vk.vkCmdEndRenderPass(cmd)
+        ctx.submit(record)
+        img = _readback(ctx, target)
+        return img
+
+    # drivers finish compiling (and warm their copy paths) on the first draw: it counts as pipeline creation
+    frame(job.frames[0] if job.frames else 0.0)
+    pipeline_ms = tm.ms()
+
+    images, frames_ms = [], []
+    for i, t in enumerate(job.frames):
+        tm.ms()
+        img = frame(t)
+        frames_ms.append(tm.ms())
+        path = job.image_path(i)
+        write_png(path, img)
+        images.append(path)
+    del keep
+    return job.result(_info(ctx, init_ms), init_ms, pipeline_ms, frames_ms, images,
+                      pipeline_includes_warmup_draw=True)

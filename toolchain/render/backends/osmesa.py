@@ -156,4 +156,15 @@ def render(request: dict) -> dict:
             return {**_info(c, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}
         finally:
             c.destroy()
-    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear)")
+    if op == "draw":
+        from toolchain.render.backends._draw import load_job
+        job = load_job(request, NAME, "gl", TARGETS)
+        t0 = time.perf_counter()
+        c = _create_context()
+        init_ms = (time.perf_counter() - t0) * 1000.0
+        try:
+            info = _info(c, init_ms)
+            return _gl.draw(c.ctx, job, info, init_ms)
+        finally:
+            c.destroy()
+    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear, draw)")

@@ -91,13 +91,13 @@ class Target:
     format: str
 
 
-def _create_target(c: WgpuContext, w: int, h: int, *, depth: bool = True) -> Target:
+def _create_target(c: WgpuContext, w: int, h: int, *, depth: bool = True, depth_format: str | None = None) -> Target:
     wgpu = c.wgpu
     color = c.device.create_texture(size=(w, h, 1), format=wgpu.TextureFormat.rgba8unorm,
                                     usage=wgpu.TextureUsage.RENDER_ATTACHMENT | wgpu.TextureUsage.COPY_SRC)
     d = None
     if depth:
-        d = c.device.create_texture(size=(w, h, 1), format=wgpu.TextureFormat.depth32float,
+        d = c.device.create_texture(size=(w, h, 1), format=depth_format or wgpu.TextureFormat.depth32float,
                                     usage=wgpu.TextureUsage.RENDER_ATTACHMENT)
     return Target(w, h, color, d, "rgba8unorm")
 
@@ -164,4 +164,126 @@ def render(request: dict) -> dict:
             return {**_info(c, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}
         finally:
             c.destroy()
-    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear)")
+    if op == "draw":
+        from toolchain.render.backends._draw import load_job
+        job = load_job(request, NAME, "webgpu", TARGETS)
+        t0 = time.perf_counter()
+        c = _create_context()
+        init_ms = (time.perf_counter() - t0) * 1000.0
+        try:
+            return _draw(c, job, init_ms)
+        finally:
+            c.destroy()
+    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear, draw)")
+
+
+# --------------------------------------------------------------------------- draw
+def _draw(c: WgpuContext, job, init_ms: float) -> dict:
+    """Render a `_draw.DrawJob` from the WGSL + pipeline.webgpu.json (via `descriptors.wgpu_pipeline_kwargs`)."""
+    from toolchain import descriptors
+    from toolchain.render.backends._draw import Timer, layout_from_webgpu
+    from toolchain.render.compare import write_png
+
+    wgpu = c.wgpu
+    dev = c.device
+    desc = job.descriptor
+    targets = desc.get("fragment", {}).get("targets", [])
+    if [t.get("format") for t in targets] != ["rgba8unorm"]:
+        raise ValueError(f"wgpu: only one rgba8unorm colour target is supported, the descriptor has "
+                         f"{[t.get('format') for t in targets]}")
+    w, h = job.width, job.height
+    tm = Timer()
+    ds = desc.get("depthStencil")
+    target = _create_target(c, w, h, depth=ds is not None, depth_format=ds["format"] if ds else None)
+    vs = dev.create_shader_module(label=f"{job.program}.vertex", code=job.source("vertex"))
+    fs = dev.create_shader_module(label=f"{job.program}.fragment", code=job.source("fragment"))
+    playout, bgls = descriptors.wgpu_pipeline_layout(desc, dev)
+    kwargs = descriptors.wgpu_pipeline_kwargs(desc, dev, vs, fs, pipeline_layout=playout)
+    # the modules come from separate files: each stage's own entry point (manifest)
+    kwargs["vertex"]["entry_point"] = job.entry("vertex")
+    if kwargs.get("fragment"):
+        kwargs["fragment"]["entry_point"] = job.entry("fragment")
+    pipeline = dev.create_render_pipeline(**kwargs)
+
+    # bind groups: resources named by prism.resources at (group, binding)
+    names = {(r["group"], r["binding"]): r for r in desc.get("prism", {}).get("resources", [])}
+    ubos = []
+    bind_groups = []
+    for g, (layout, bgl) in enumerate(zip(desc.get("bindGroupLayouts", []), bgls)):
+        entries = []
+        for e in layout["entries"]:
+            res = names.get((g, e["binding"]))
+            if res is None:
+                raise ValueError(f"pipeline.webgpu.json: no prism.resources entry for group {g} binding {e['binding']}")
+            name = res["name"]
+            if "buffer" in e:
+                if e["buffer"].get("type", "uniform") != "uniform":
+                    raise ValueError(f"wgpu: {e['buffer'].get('type')} buffers ({name}) are not supported by the draw op")
+                blk = job.block(name)
+                if blk is None:
+                    raise ValueError(f"pipeline.webgpu.json names uniform block {name!r}; the reflection has none")
+                size = -(-int(blk["size"]) // 16) * 16
+                buf = dev.create_buffer(size=size, usage=wgpu.BufferUsage.UNIFORM | wgpu.BufferUsage.COPY_DST)
+                ubos.append((blk["name"], buf))
+                entries.append({"binding": e["binding"], "resource": {"buffer": buf, "offset": 0, "size": size}})
+            elif "texture" in e:
+                pix = np.ascontiguousarray(job.texture(name), dtype=np.uint8)
+                th, tw = pix.shape[:2]
+                tex = dev.create_texture(size=(tw, th, 1), format=wgpu.TextureFormat.rgba8unorm,
+                                         usage=wgpu.TextureUsage.TEXTURE_BINDING | wgpu.TextureUsage.COPY_DST)
+                dev.queue.write_texture({"texture": tex, "mip_level": 0, "origin": (0, 0, 0)}, pix.tobytes(),
+                                        {"offset": 0, "bytes_per_row": tw * 4, "rows_per_image": th}, (tw, th, 1))
+                entries.append({"binding": e["binding"], "resource": tex.create_view()})
+            elif "sampler" in e:
+                filt = "nearest" if e["sampler"].get("type", job.sampler_type(name)) == "non-filtering" \
+                    or job.sampler_type(name) == "nonfiltering" else "linear"
+                smp = dev.create_sampler(address_mode_u="repeat", address_mode_v="repeat", address_mode_w="repeat",
+                                         mag_filter=filt, min_filter=filt, mipmap_filter="nearest")
+                entries.append({"binding": e["binding"], "resource": smp})
+            else:
+                raise ValueError(f"wgpu: bind group entry {e} ({name}) is not supported by the draw op")
+        bind_groups.append(dev.create_bind_group(layout=bgl, entries=entries))
+
+    vdata = job.vertex_buffers(layout_from_webgpu(desc))
+    vbufs = {i: dev.create_buffer_with_data(data=data, usage=wgpu.BufferUsage.VERTEX) for i, data in vdata.items()}
+    ibuf = None
+    if job.indexed:
+        ib = job.index_bytes
+        ib += bytes((-len(ib)) % 4)   # WebGPU buffer sizes are multiples of 4
+        ibuf = dev.create_buffer_with_data(data=ib, usage=wgpu.BufferUsage.INDEX)
+
+    def frame(t: float) -> np.ndarray:
+        ub = job.uniform_data(t)
+        for name, buf in ubos:
+            dev.queue.write_buffer(buf, 0, ub[name])
+        enc = dev.create_command_encoder()
+        rp = begin_render_pass(c, enc, target, job.clear)
+        rp.set_pipeline(pipeline)
+        for g, bg in enumerate(bind_groups):
+            rp.set_bind_group(g, bg)
+        for idx in sorted(vbufs):
+            rp.set_vertex_buffer(idx, vbufs[idx])
+        if ibuf is not None:
+            rp.set_index_buffer(ibuf, job.index_format)
+            rp.draw_indexed(job.vertex_count, job.instance_count)
+        else:
+            rp.draw(job.vertex_count, job.instance_count)
+        rp.end()
+        dev.queue.submit([enc.finish()])
+        img = _readback(c, target)
+        return img
+
+    # drivers finish compiling (and warm their copy paths) on the first draw: it counts as pipeline creation
+    frame(job.frames[0] if job.frames else 0.0)
+    pipeline_ms = tm.ms()
+
+    images, frames_ms = [], []
+    for i, t in enumerate(job.frames):
+        tm.ms()
+        img = frame(t)
+        frames_ms.append(tm.ms())
+        path = job.image_path(i)
+        write_png(path, img)
+        images.append(path)
+    return job.result(_info(c, init_ms), init_ms, pipeline_ms, frames_ms, images,
+                      pipeline_includes_warmup_draw=True)

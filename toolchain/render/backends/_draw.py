@@ -1,0 +1,367 @@
+"""Shared handling of the `draw` op: everything a renderer needs that is not API calls.
+
+Request (JSON)::
+
+    {"op": "draw", "artifacts": DIR, "program": NAME, "target": TARGET, "scene": SCENE_TOML,
+     "frames": [t0, t1, ...],    # optional, default: the scene's
+     "out_dir": DIR}
+
+Result (merged into the worker's `{"status": "ok", ...}`)::
+
+    {"renderer", "device", "driver", "target", "program",
+     "timings": {"init_ms", "pipeline_ms", "frames_ms": [...]},
+     "images": ["OUT_DIR/<renderer>-<target>-f<i>.png", ...], "frames": [...],
+     "width", "height", "warnings": [...]}
+
+`load_job` reads manifest.json (the target's stage files and entry points), reflection.json (uniform
+blocks, textures, samplers), the API's pipeline descriptor (`toolchain.descriptors.load`) and the
+scene, and checks them against each other: a uniform member the shader reads but the scene does not
+set, a texture the shader samples but the scene does not define, or a vertex attribute the pipeline
+lays out but the mesh lacks is a `PrismError` located at the scene file; mesh attributes, uniform
+values and textures the shader never reads are warnings. Renderers then ask the job for packed
+vertex buffers (in exactly the layout the descriptor gives), per-frame uniform block bytes
+(`pack_uniform_block`) and texture pixels, and build only what the descriptor names.
+"""
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from toolchain.errors import PrismError, error
+
+# WebGPU vertex format -> (numpy dtype, components, normalized)
+_KIND_DTYPE = {("float", 32): "<f4", ("float", 16): "<f2", ("uint", 32): "<u4", ("sint", 32): "<i4",
+               ("uint", 16): "<u2", ("sint", 16): "<i2", ("unorm", 16): "<u2", ("snorm", 16): "<i2",
+               ("uint", 8): "u1", ("sint", 8): "i1", ("unorm", 8): "u1", ("snorm", 8): "i1"}
+
+# VkFormat -> WebGPU vertex format
+VK_VERTEX_FORMATS = {}
+for _n, _sfx in ((1, ""), (2, "x2"), (3, "x3"), (4, "x4")):
+    _ch = "R32G32B32A32"[: 3 * _n]
+    VK_VERTEX_FORMATS[f"VK_FORMAT_{_ch}_SFLOAT"] = f"float32{_sfx}"
+    VK_VERTEX_FORMATS[f"VK_FORMAT_{_ch}_UINT"] = f"uint32{_sfx}"
+    VK_VERTEX_FORMATS[f"VK_FORMAT_{_ch}_SINT"] = f"sint32{_sfx}"
+for _n, _sfx in ((2, "x2"), (4, "x4")):
+    for _bits, _chs in ((8, "R8G8B8A8"), (16, "R16G16B16A16")):
+        _ch = _chs[: len(_chs) // 4 * _n]
+        for _vk, _k in (("UNORM", "unorm"), ("SNORM", "snorm"), ("UINT", "uint"), ("SINT", "sint")):
+            VK_VERTEX_FORMATS[f"VK_FORMAT_{_ch}_{_vk}"] = f"{_k}{_bits}{_sfx}"
+    VK_VERTEX_FORMATS[f"VK_FORMAT_{'R16G16B16A16'[: 3 * _n]}_SFLOAT"] = f"float16{_sfx}"
+
+_GL_TYPE_KIND = {("GL_FLOAT", False): ("float", 32), ("GL_HALF_FLOAT", False): ("float", 16),
+                 ("GL_UNSIGNED_BYTE", True): ("unorm", 8), ("GL_BYTE", True): ("snorm", 8),
+                 ("GL_UNSIGNED_SHORT", True): ("unorm", 16), ("GL_SHORT", True): ("snorm", 16),
+                 ("GL_UNSIGNED_BYTE", False): ("uint", 8), ("GL_BYTE", False): ("sint", 8),
+                 ("GL_UNSIGNED_SHORT", False): ("uint", 16), ("GL_SHORT", False): ("sint", 16),
+                 ("GL_UNSIGNED_INT", False): ("uint", 32), ("GL_INT", False): ("sint", 32)}
+
+
+def format_info(fmt: str) -> tuple[str, int, int]:
+    """WebGPU vertex format -> (kind, bits, components), e.g. float32x3 -> ("float", 32, 3)."""
+    from toolchain.pipeline.state import VERTEX_FORMATS
+    if fmt not in VERTEX_FORMATS:
+        raise ValueError(f"unsupported vertex format {fmt!r}")
+    return VERTEX_FORMATS[fmt]
+
+
+def gl_attribute_format(a: dict) -> str:
+    """A pipeline.gl.json attribute (type, normalized, size) -> WebGPU vertex format name."""
+    kind, bits = _GL_TYPE_KIND[(a["type"], bool(a.get("normalized", False)))]
+    n = int(a["size"])
+    return f"{kind}{bits}" + ("" if n == 1 else f"x{n}")
+
+
+@dataclass
+class Attr:
+    name: str
+    location: int
+    format: str      # WebGPU vertex format
+    offset: int
+
+
+@dataclass
+class VertexBufferLayout:
+    index: int       # buffer / binding index
+    stride: int
+    step: str        # "vertex" | "instance"
+    attributes: list[Attr] = field(default_factory=list)
+
+
+def layout_from_webgpu(desc: dict) -> list[VertexBufferLayout]:
+    names = {a["shaderLocation"]: a["name"] for a in desc.get("prism", {}).get("attributes", [])}
+    out = []
+    for i, b in enumerate(desc.get("vertex", {}).get("buffers", [])):
+        out.append(VertexBufferLayout(i, int(b["arrayStride"]), b.get("stepMode", "vertex"), [
+            Attr(names.get(a["shaderLocation"], f"location{a['shaderLocation']}"), a["shaderLocation"], a["format"],
+                 int(a["offset"])) for a in b["attributes"]]))
+    return out
+
+
+def layout_from_vulkan(desc: dict) -> list[VertexBufferLayout]:
+    vis = desc["vertexInputState"]
+    out = {}
+    for b in vis["bindings"]:
+        out[b["binding"]] = VertexBufferLayout(b["binding"], int(b["stride"]),
+                                               "instance" if b["inputRate"].endswith("INSTANCE") else "vertex")
+    for a in vis["attributes"]:
+        if a["format"] not in VK_VERTEX_FORMATS:
+            raise ValueError(f"unsupported VkFormat {a['format']} for vertex attribute {a.get('name')}")
+        out[a["binding"]].attributes.append(Attr(a.get("name", f"location{a['location']}"), a["location"],
+                                                 VK_VERTEX_FORMATS[a["format"]], int(a["offset"])))
+    return [out[k] for k in sorted(out)]
+
+
+def layout_from_gl(desc: dict) -> list[VertexBufferLayout]:
+    out: dict[int, VertexBufferLayout] = {}
+    for a in desc.get("attributes", []):
+        b = out.setdefault(a["buffer"], VertexBufferLayout(a["buffer"], int(a["stride"]),
+                                                           "instance" if a.get("divisor") else "vertex"))
+        b.attributes.append(Attr(a["name"], a["location"], gl_attribute_format(a), int(a["offset"])))
+    return [out[k] for k in sorted(out)]
+
+
+def _encode(values: np.ndarray, fmt: str) -> np.ndarray:
+    """(rows, n) float data -> (rows, bytes) uint8 in vertex format `fmt`."""
+    kind, bits, n = format_info(fmt)
+    dt = np.dtype(_KIND_DTYPE[(kind, bits)])
+    v = np.asarray(values, dtype=np.float64)
+    if v.ndim == 1:
+        v = v[:, None]
+    rows = v.shape[0]
+    if v.shape[1] < n:  # missing components: 0, and 1 for w (as the GL/Vulkan/WebGPU default)
+        pad = np.zeros((rows, n - v.shape[1]))
+        if n == 4 and v.shape[1] < 4:
+            pad[:, -1] = 1.0
+        v = np.concatenate([v, pad], axis=1)
+    v = v[:, :n]
+    if kind == "unorm":
+        v = np.round(np.clip(v, 0, 1) * np.iinfo(dt).max)
+    elif kind == "snorm":
+        v = np.round(np.clip(v, -1, 1) * np.iinfo(dt).max)
+    return np.ascontiguousarray(v.astype(dt)).view(np.uint8).reshape(rows, -1)
+
+
+@dataclass
+class DrawJob:
+    renderer: str
+    api: str
+    target: str
+    artifacts: Path
+    program: str
+    reflection: dict                 # the program's reflection
+    stages: dict[str, tuple[Path, str]]   # stage -> (file, entry point)
+    descriptor: dict
+    scene: object                    # toolchain.render.scene.Scene
+    mesh: object                     # MeshData
+    frames: list[float]
+    out_dir: Path
+    warnings: list[str] = field(default_factory=list)
+
+    # -- sources
+    def source(self, stage: str) -> str:
+        return self.stages[stage][0].read_text(encoding="utf-8")
+
+    def binary(self, stage: str) -> bytes:
+        return self.stages[stage][0].read_bytes()
+
+    def entry(self, stage: str) -> str:
+        return self.stages[stage][1]
+
+    # -- geometry
+    @property
+    def width(self) -> int:
+        return int(self.scene.resolution[0])
+
+    @property
+    def height(self) -> int:
+        return int(self.scene.resolution[1])
+
+    @property
+    def clear(self) -> tuple[float, float, float, float]:
+        c = list(self.scene.clear)
+        return (c[0], c[1], c[2], c[3] if len(c) > 3 else 1.0)
+
+    @property
+    def indexed(self) -> bool:
+        return self.mesh.indices is not None and self.mesh.primitive != "fullscreen"
+
+    @property
+    def index_bytes(self) -> bytes:
+        return np.ascontiguousarray(self.mesh.indices).tobytes()
+
+    @property
+    def index_format(self) -> str:
+        """"uint16" | "uint32"."""
+        return "uint32" if self.mesh.indices.dtype == np.uint32 else "uint16"
+
+    @property
+    def vertex_count(self) -> int:
+        return int(self.mesh.vertex_count)
+
+    @property
+    def instance_count(self) -> int:
+        return int(self.mesh.instance_count or 1)
+
+    def vertex_buffers(self, layout: list[VertexBufferLayout]) -> dict[int, bytes]:
+        """Per buffer index, the bytes of the mesh's attributes interleaved exactly as `layout` says
+        (stride, attribute offsets and formats); per-instance buffers from the instance attributes."""
+        out = {}
+        for b in layout:
+            src = self.mesh.instance_attributes if b.step == "instance" else self.mesh.attributes
+            other = self.mesh.attributes if b.step == "instance" else self.mesh.instance_attributes
+            rows = self.instance_count if b.step == "instance" else self.mesh.num_vertices
+            if b.attributes:
+                first = b.attributes[0].name
+                data = src.get(first) if first in src else other.get(first)
+                if data is not None:
+                    rows = len(data)
+            stride = max(b.stride, max((a.offset + _size(a.format) for a in b.attributes), default=0))
+            buf = np.zeros((rows, stride), np.uint8)
+            for a in b.attributes:
+                data = src[a.name] if a.name in src else other.get(a.name)
+                if data is None:
+                    raise error(self.scene.path, 1, 1, f"the mesh has no attribute `{a.name}` "
+                                f"(the pipeline lays it out in buffer {b.index})")
+                if len(data) != rows:
+                    raise error(self.scene.path, 1, 1, f"mesh attribute `{a.name}` has {len(data)} rows, "
+                                f"buffer {b.index} has {rows}")
+                enc = _encode(data, a.format)
+                buf[:, a.offset:a.offset + enc.shape[1]] = enc
+            out[b.index] = buf.tobytes() if rows else bytes(max(stride, 4))
+        return out
+
+    # -- uniforms
+    def uniform_blocks(self) -> list[dict]:
+        return list(self.reflection.get("uniform_blocks", []))
+
+    def push_constant_blocks(self) -> list[dict]:
+        return list(self.reflection.get("push_constants", []))
+
+    def uniform_data(self, t: float) -> dict[str, bytes]:
+        """Block name -> std140 bytes for timer value `t` (padded to a multiple of 16)."""
+        from toolchain.render.scene import pack_uniform_block
+        values = self.scene.uniform_values(t)
+        out = {}
+        for b in self.uniform_blocks() + self.push_constant_blocks():
+            data = pack_uniform_block(b, values, file=self.scene.path, lines=self.scene._lines)
+            pad = (-len(data)) % 16
+            out[b["name"]] = data + bytes(pad)
+        return out
+
+    def block(self, name: str) -> dict | None:
+        for b in self.uniform_blocks():
+            if name in (b["name"], b.get("instance")):
+                return b
+        return None
+
+    # -- textures / samplers
+    def texture(self, name: str) -> np.ndarray:
+        """uint8 (H, W, 4), row 0 = first row in memory (v = 0)."""
+        if name not in self._textures:
+            raise error(self.scene.path, 1, 1, f"the shader samples texture `{name}` but the scene defines no "
+                        f"[textures.{name}] (checkerboard or png)")
+        return self._textures[name]
+
+    def sampler_type(self, name: str) -> str:
+        for s in self.reflection.get("samplers", []):
+            if s["name"] == name:
+                return s.get("sampler_type", "filtering")
+        return "filtering"
+
+    _textures: dict = field(default_factory=dict)
+
+    # -- output
+    def image_path(self, i: int) -> str:
+        return str(self.out_dir / f"{self.renderer}-{self.target}-f{i}.png")
+
+    def result(self, info: dict, init_ms: float, pipeline_ms: float, frames_ms: list[float],
+               images: list[str], **extra) -> dict:
+        return {**info, "renderer": self.renderer, "target": self.target, "program": self.program,
+                "artifacts": str(self.artifacts), "scene": self.scene.path, "frames": list(self.frames),
+                "width": self.width, "height": self.height,
+                "timings": {"init_ms": round(init_ms, 3), "pipeline_ms": round(pipeline_ms, 3),
+                            "frames_ms": [round(x, 3) for x in frames_ms]},
+                "images": images, "warnings": list(self.warnings), **extra}
+
+
+def _size(fmt: str) -> int:
+    kind, bits, n = format_info(fmt)
+    return bits // 8 * n
+
+
+def load_job(request: dict, renderer: str, api: str, targets) -> DrawJob:
+    from toolchain import descriptors
+    from toolchain.render.scene import check_scene_uniforms, load_scene
+
+    for k in ("artifacts", "scene", "out_dir"):
+        if not request.get(k):
+            raise ValueError(f"draw request needs `{k}`")
+    art = Path(request["artifacts"])
+    manifest = json.loads((art / "manifest.json").read_text(encoding="utf-8"))
+    reflection = json.loads((art / "reflection.json").read_text(encoding="utf-8"))
+    scene = load_scene(request["scene"])
+    progs = manifest.get("programs", {})
+    program = request.get("program") or scene.program or next(iter(progs), None)
+    if program not in progs:
+        raise ValueError(f"{art}: no program {program!r} (programs: {', '.join(progs) or 'none'})")
+    target = request.get("target") or next((t for t in targets if t in progs[program]["targets"]), None)
+    if target not in targets:
+        raise ValueError(f"renderer {renderer} cannot render target {target!r} (it renders: {', '.join(targets)})")
+    mtargets = progs[program].get("targets", {})
+    if target not in mtargets:
+        raise ValueError(f"{art}: program {program!r} was not compiled for target {target!r} "
+                         f"(targets: {', '.join(mtargets) or 'none'})")
+    stages = {st: (art / v["file"], v.get("entry", "main")) for st, v in mtargets[target].items()}
+    for st in ("vertex", "fragment"):
+        if st not in stages:
+            raise ValueError(f"{art}: program {program!r} target {target} has no {st} stage")
+    desc = descriptors.load(art, api, program)
+    prog = reflection["programs"][program]
+    out_dir = Path(request["out_dir"])
+    out_dir.mkdir(parents=True, exist_ok=True)
+    frames = [float(f) for f in (request.get("frames") or scene.frames or [0.0])]
+    mesh = scene.mesh_data()
+    job = DrawJob(renderer, api, target, art, program, prog, stages, desc, scene, mesh, frames, out_dir)
+
+    # uniforms: read-but-unset -> scene error, set-but-unread -> warning
+    blocks = job.uniform_blocks() + job.push_constant_blocks()
+    errs, warns = check_scene_uniforms(blocks, scene.uniforms)
+    job.warnings += warns
+    if errs:
+        from toolchain.errors import Diagnostic
+        raise PrismError([Diagnostic(scene.path, 1, 1, e) for e in errs])
+
+    # vertex attributes: the pipeline's layout vs what the mesh provides
+    from toolchain.pipeline import check_mesh_attributes
+    provided = list(mesh.attributes) + [n for n in mesh.instance_attributes if n not in mesh.attributes]
+    try:
+        job.warnings += check_mesh_attributes(desc, provided)
+    except ValueError as e:
+        raise error(scene.path, scene.line_of("mesh"), 1, str(e)) from None
+
+    # textures: the shader's vs the scene's
+    used = [t["name"] for t in prog.get("textures", [])]
+    for name in scene.textures:
+        if name not in used:
+            job.warnings.append(f"texture `{name}` is set by the scene but the shader never samples it")
+    job._textures = {k: v for k, v in scene.texture_data().items() if k in used}
+    for name in used:
+        if name not in job._textures:
+            raise error(scene.path, 1, 1, f"the shader samples texture `{name}` but the scene defines no "
+                        f"[textures.{name}] (checkerboard or png)")
+    return job
+
+
+class Timer:
+    def __init__(self):
+        self.t0 = time.perf_counter()
+
+    def ms(self) -> float:
+        t = time.perf_counter()
+        out = (t - self.t0) * 1000.0
+        self.t0 = t
+        return out
