@@ -69,11 +69,10 @@ def test_cube_vulkan(cube):
     assert ub["descriptorType"] == "VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER"
     assert ub["stageFlags"] == ["VK_SHADER_STAGE_VERTEX_BIT", "VK_SHADER_STAGE_FRAGMENT_BIT"]
     assert d["rasterizationState"]["cullMode"] == "VK_CULL_MODE_BACK_BIT"
-    # declared front=ccw; the spirv code flips Y, so Vulkan sees the mirrored winding
-    assert refl["clip_space"]["spirv"]["flip_y"] is True
-    expected_front = "VK_FRONT_FACE_CLOCKWISE" if refl["clip_space"]["spirv"]["flip_y"] else \
-        "VK_FRONT_FACE_COUNTER_CLOCKWISE"
-    assert d["rasterizationState"]["frontFace"] == expected_front == "VK_FRONT_FACE_CLOCKWISE"
+    # declared front=ccw; the spirv code flips Y to undo Vulkan's y-down NDC, so the image (and its
+    # on-screen winding) is NOT mirrored: Vulkan keeps ccw. (Proven by the cull=back render tests.)
+    assert refl["clip_space"]["spirv"]["flip_y"] is True and refl["clip_space"]["spirv"]["mirrored"] is False
+    assert d["rasterizationState"]["frontFace"] == "VK_FRONT_FACE_COUNTER_CLOCKWISE"
     assert d["depthStencilState"] == {"depthTestEnable": True, "depthWriteEnable": True,
                                       "depthCompareOp": "VK_COMPARE_OP_LESS"}
     assert d["renderTargets"]["colorFormats"] == ["VK_FORMAT_R8G8B8A8_UNORM"]
@@ -478,7 +477,7 @@ def test_vulkan_create_infos(cube, instanced):
     assert vk.ffi.typeof(infos["vertex_attributes"][0]) == vk.ffi.typeof(
         vk.VkVertexInputAttributeDescription(location=0, binding=0, format=0, offset=0))
     rs = infos["rasterization_state"]
-    assert (rs.cullMode, rs.frontFace) == (vk.VK_CULL_MODE_BACK_BIT, vk.VK_FRONT_FACE_CLOCKWISE)
+    assert (rs.cullMode, rs.frontFace) == (vk.VK_CULL_MODE_BACK_BIT, vk.VK_FRONT_FACE_COUNTER_CLOCKWISE)
     ds = infos["depth_stencil_state"]
     assert (ds.depthTestEnable, ds.depthWriteEnable, ds.depthCompareOp) == (vk.VK_TRUE, vk.VK_TRUE, vk.VK_COMPARE_OP_LESS)
     assert infos["input_assembly_state"].topology == vk.VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
@@ -508,5 +507,5 @@ def test_every_corpus_program_gets_valid_descriptors():
             for api, desc in prog.descriptors.items():
                 validate(api, desc)
             if any(p["key"] == "cull" and p["value"] == "back" for p in prog.reflection["pipeline"]):
-                assert prog.descriptors["vulkan"]["rasterizationState"]["frontFace"] == "VK_FRONT_FACE_CLOCKWISE"
+                assert prog.descriptors["vulkan"]["rasterizationState"]["frontFace"] == "VK_FRONT_FACE_COUNTER_CLOCKWISE"
                 assert prog.descriptors["gl"]["state"]["glFrontFace"] == "GL_CCW"

@@ -132,8 +132,15 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
             target=t.name, stage=stage, code=out.code, entry=out.entry,
             file=f"{prog.name}/{stage}.{t.name}.{t.extension}")
     reflection["bindings"][t.name] = mod.binding_table(reflection, t)
-    reflection["clip_space"][t.name] = {"y": t.clip_space.get("y"), "z": t.clip_space.get("z"), **{
-        "flip_y": fixup["flip_y"], "remap_z": fixup["z"] or False}}
+    # Two y mirrors cancel: the target's NDC convention vs the source's, and a flip in the code (Prism's
+    # fix-up, or the user's @glsl_options/@msl_options flip_vert_y). A mirrored image needs the opposite
+    # front face in the descriptors.
+    user_flip = "flip_vert_y" in prog.stages.get("vertex", next(iter(prog.stages.values()))).options.get(
+        {"spirv_cross_glsl": "glsl", "spirv_cross_msl": "msl"}.get(t.emitter, ""), set())
+    mirrored = (src["y"] != t.clip_space.get("y", "up")) != (fixup["flip_y"] != user_flip)
+    reflection["clip_space"][t.name] = {"y": t.clip_space.get("y"), "z": t.clip_space.get("z"),
+                                        "flip_y": fixup["flip_y"], "remap_z": fixup["z"] or False,
+                                        "mirrored": mirrored}
     if t.emitter == "naga_wgsl":
         _check_wgsl_layouts(prog, t, bundle, reflection)
 

@@ -54,21 +54,13 @@ class EmitContext:
         return [s for s in STAGE_ORDER if s in self.reflection.get("stages", {})]
 
     def clip(self, target: str | None = None) -> dict:
-        t = target or self.target
-        clip = self.reflection.get("clip_space", {}).get(t)
-        if clip is None:  # derive from the target profile (sources use GL conventions: y up)
-            try:
-                from ..targets import all_targets
-
-                clip = {"flip_y": all_targets()[t].clip_space.get("y", "up") != "up"}
-            except Exception:  # noqa: BLE001
-                clip = {}
-        return clip
+        return self.reflection.get("clip_space", {}).get(target or self.target, {})
 
     def front_face(self, target: str | None = None) -> str:
-        """The winding to hand this API: the declared one, mirrored when the target's code flips Y."""
+        """The winding to hand this API: the declared one, mirrored when the image the target's code
+        produces is mirrored vertically relative to the source's (reflection clip_space `mirrored`)."""
         front = self.state.front
-        if self.clip(target).get("flip_y"):
+        if self.clip(target).get("mirrored"):
             front = "cw" if front == "ccw" else "ccw"
         return front
 

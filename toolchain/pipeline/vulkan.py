@@ -1,7 +1,7 @@
 """pipeline.vulkan.json: the VkGraphicsPipelineCreateInfo subset, with Vulkan enum names.
 
 Vulkan has no defaults (every create-info field is meaningful), so every state is stated. The front
-face is the declared winding mirrored when the spirv target flips Y (reflection clip_space.spirv)."""
+face is the declared winding, mirrored only if the spirv code's image is (reflection clip_space.spirv.mirrored)."""
 from __future__ import annotations
 
 from ._common import EmitContext, array_count, sorted_stages

@@ -1,0 +1,42 @@
+"""`prism validate`: compile, render on every renderer, diff against goldens and across renderers."""
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def register(sub) -> None:
+    p = sub.add_parser("validate", help="render every target on every renderer and diff the images",
+                       description="Compile a shader (or take an artifact directory), draw its scene on "
+                                   "lavapipe, OSMesa, EGL and wgpu, and compare the images. Exit 0 when "
+                                   "every cell passes.")
+    p.add_argument("source", help="a shader source, or an artifact directory from `prism compile`")
+    p.add_argument("--renderers", help="comma-separated (default: lavapipe,osmesa,egl,wgpu)")
+    p.add_argument("--targets", help="targets to compile (when SOURCE is a shader)")
+    p.add_argument("--scene", help="scene TOML (default: SOURCE with .scene.toml)")
+    p.add_argument("--frames", help="comma-separated timer values (default: the scene's)")
+    p.add_argument("-o", "--output", help="report directory (images, heatmaps, report.json)")
+    p.add_argument("--golden-dir", help="golden images (default: <source dir>/golden/<module>/<program>/)")
+    p.add_argument("--update-golden", action="store_true", help="bless the rendered images as goldens")
+    p.add_argument("--jobs", type=int, default=2, help="renderer processes at once (default 2)")
+    p.add_argument("--timeout", type=float, default=120.0, help="seconds per renderer process")
+    p.add_argument("--errfmt", choices=["gcc", "msvc", "json"], default="gcc")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..validate import format_table, validate
+
+    frames = [float(x) for x in args.frames.split(",")] if args.frames else None
+    report = validate(args.source, renderers=args.renderers.split(",") if args.renderers else None,
+                      scene=args.scene, frames=frames, out_dir=args.output, update_golden=args.update_golden,
+                      golden_dir=args.golden_dir, targets=args.targets.split(",") if args.targets else None,
+                      jobs=args.jobs, timeout=args.timeout)
+    print(format_table(report))
+    for w in report.warnings:
+        print(f"{report.scene}:0:0: warning: {w}", file=sys.stderr)
+    for line in report.updated:
+        print(f"golden {line}")
+    if args.update_golden:
+        return 0
+    return 0 if report.passed else 1

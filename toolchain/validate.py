@@ -1,0 +1,261 @@
+"""Render validation: draw a program from every target on every renderer and diff the images.
+
+    artifacts (compiled, with descriptors) + scene
+      -> one worker process per (renderer, target), all frames        (toolchain.render.runner)
+      -> golden tier: the same renderer against its golden image      (exact or ±1/255)
+      -> cross tier: every cell against the reference cell's image    (tolerant: FLIP, CTS compare)
+      -> cells with status, metrics and timings; heatmaps for failures
+
+Thresholds come from the target profiles (`[thresholds.golden]`, `[thresholds.cross]`), not from code.
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+from . import targets as targets_mod
+from .errors import Diagnostic, PrismError
+
+DEFAULT_GOLDEN = {"max_diff": 1}
+DEFAULT_CROSS = {"flip_mean": 0.04, "tolerant_fail_share": 0.01}
+RENDERERS = ("lavapipe", "osmesa", "egl", "wgpu")
+
+
+@dataclass
+class Cell:
+    """One renderer × target × frame."""
+
+    renderer: str
+    target: str
+    frame: int
+    time: float
+    status: str = "pass"  # pass | fail | crash | timeout | unavailable | error
+    image: str | None = None
+    golden: str | None = None
+    golden_metrics: dict | None = None
+    cross_metrics: dict | None = None
+    cross_reference: str | None = None
+    reasons: list[str] = field(default_factory=list)
+    heatmap: str | None = None
+    device: str = ""
+    driver: str = ""
+    init_ms: float = 0.0
+    pipeline_ms: float = 0.0
+    frame_ms: float = 0.0
+
+    @property
+    def name(self) -> str:
+        return f"{self.renderer}/{self.target}/f{self.frame}"
+
+
+@dataclass
+class Report:
+    source: str
+    program: str
+    scene: str
+    artifacts: str
+    cells: list[Cell]
+    golden_dir: str
+    updated: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    compile_ms: float = 0.0
+
+    @property
+    def passed(self) -> bool:
+        return bool(self.cells) and all(c.status == "pass" for c in self.cells)
+
+    def to_dict(self) -> dict:
+        return {"schema": "prism-validate/1", "source": self.source, "program": self.program,
+                "scene": self.scene, "artifacts": self.artifacts, "golden_dir": self.golden_dir,
+                "passed": self.passed, "compile_ms": self.compile_ms, "warnings": self.warnings,
+                "updated": self.updated, "cells": [asdict(c) for c in self.cells]}
+
+
+def renderer_targets(name: str) -> tuple[str, ...]:
+    """The targets a renderer consumes (its backend module's TARGETS)."""
+    import importlib
+
+    return tuple(importlib.import_module(f"toolchain.render.backends.{name}").TARGETS)
+
+
+def _artifacts(source: str, out_dir: Path, targets) -> tuple[Path, dict, float]:
+    import time
+
+    src = Path(source)
+    if src.is_dir():
+        manifest = src / "manifest.json"
+        if not manifest.exists():
+            raise PrismError(Diagnostic(str(src), 0, 0, "not an artifact directory (no manifest.json)"))
+        return src, json.loads(manifest.read_text()), 0.0
+    from .build_one import compile_to_dir
+    from .compiler import CompileOptions
+
+    art = out_dir / "artifacts"
+    t = time.perf_counter()
+    compile_to_dir([str(src)], str(art), CompileOptions(targets=targets), isolate=True)
+    return art, json.loads((art / "manifest.json").read_text()), (time.perf_counter() - t) * 1000
+
+
+def _scene_path(scene: str | None, manifest: dict, source: str) -> str:
+    if scene:
+        return scene
+    origin = Path(manifest["source"])
+    candidates = [origin.with_suffix(".scene.toml"), Path(source).with_suffix(".scene.toml")]
+    for c in candidates:
+        if c.exists():
+            return str(c)
+    raise PrismError(Diagnostic(str(manifest["source"]), 0, 0,
+                                f"no scene file for this shader (looked for {candidates[0]}): pass --scene"))
+
+
+def default_golden_dir(manifest: dict, program: str) -> Path:
+    """Goldens live beside the source: `<source dir>/golden/<module>/<program>/`."""
+    return Path(manifest["source"]).parent / "golden" / manifest["module"] / program
+
+
+def _thresholds(target: str, tier: str) -> dict:
+    t = targets_mod.all_targets().get(target)
+    default = DEFAULT_GOLDEN if tier == "golden" else DEFAULT_CROSS
+    return dict(t.thresholds.get(tier, default)) if t else dict(default)
+
+
+def validate(source: str, *, renderers: list[str] | None = None, scene: str | None = None,
+             frames: list[float] | None = None, out_dir: str | None = None, update_golden: bool = False,
+             golden_dir: str | None = None, targets: list[str] | None = None, jobs: int = 2,
+             timeout: float = 120.0) -> Report:
+    """Compile (unless `source` is an artifact directory), render every cell, compare, judge."""
+    from .render.compare import compare, heatmap, judge, read_png
+    from .render.runner import run_renderer
+    from .render.scene import load_scene
+
+    keep = out_dir is not None
+    work = Path(out_dir) if keep else Path(tempfile.mkdtemp(prefix="prism-validate-"))
+    work.mkdir(parents=True, exist_ok=True)
+    art, manifest, compile_ms = _artifacts(source, work, targets)
+    scene_file = _scene_path(scene, manifest, source)
+    sc = load_scene(scene_file)
+    program = sc.program or next(iter(manifest["programs"]))
+    if program not in manifest["programs"]:
+        raise PrismError(Diagnostic(scene_file, 1, 1, f"scene names program '{program}', which the shader "
+                                                      f"does not define ({', '.join(manifest['programs'])})"))
+    frame_list = list(frames) if frames is not None else list(sc.frames)
+    compiled = set(manifest["programs"][program]["targets"])
+    golden = Path(golden_dir) if golden_dir else default_golden_dir(manifest, program)
+    images_dir = work / "images"
+    images_dir.mkdir(exist_ok=True)
+    report = Report(source=str(source), program=program, scene=scene_file, artifacts=str(art), cells=[],
+                    golden_dir=str(golden), compile_ms=compile_ms)
+
+    jobs_list = []
+    for r in renderers or RENDERERS:
+        if r not in RENDERERS:
+            raise PrismError(Diagnostic("<command line>", 0, 0, f"unknown renderer '{r}' "
+                                                                f"(known: {', '.join(RENDERERS)})"))
+        for t in renderer_targets(r):
+            if t in compiled:
+                jobs_list.append((r, t))
+    if not jobs_list:
+        raise PrismError(Diagnostic(str(source), 0, 0, "no compiled target is consumed by the chosen renderers"))
+
+    def run(job):
+        r, t = job
+        request = {"op": "draw", "artifacts": str(art), "program": program, "target": t, "scene": scene_file,
+                   "frames": frame_list, "out_dir": str(images_dir)}
+        return job, run_renderer(r, request, timeout=timeout)
+
+    with ThreadPoolExecutor(max(1, jobs)) as ex:
+        results = list(ex.map(run, jobs_list))
+
+    for (r, t), res in results:
+        status = res.get("status", "error")
+        timings = res.get("timings", {})
+        for i, ft in enumerate(frame_list):
+            cell = Cell(r, t, i, ft, device=res.get("device", ""), driver=res.get("driver", ""),
+                        init_ms=float(timings.get("init_ms", 0.0)), pipeline_ms=float(timings.get("pipeline_ms", 0.0)))
+            frames_ms = timings.get("frames_ms") or []
+            cell.frame_ms = float(frames_ms[i]) if i < len(frames_ms) else 0.0
+            if status != "ok":
+                cell.status = status if status in ("crash", "timeout", "unavailable") else "error"
+                cell.reasons.append(res.get("message", status).strip().splitlines()[-1] if res.get("message") else status)
+            else:
+                cell.image = res["images"][i]
+                for w in res.get("warnings", []):
+                    if w not in report.warnings:
+                        report.warnings.append(w)
+            report.cells.append(cell)
+
+    # Golden tier: the same renderer against its own golden.
+    for cell in report.cells:
+        if cell.image is None:
+            continue
+        g = golden / Path(cell.image).name
+        cell.golden = str(g)
+        img = read_png(cell.image)
+        if update_golden:
+            if not g.exists():
+                report.updated.append(f"new      {g}")
+            else:
+                m = compare(read_png(str(g)), img, flip=False)
+                if m.max_diff:
+                    report.updated.append(f"changed  {g} (max diff {m.max_diff}, {m.over_threshold_count} px > 4)")
+            g.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(cell.image, g)
+        if not g.exists():
+            cell.reasons.append("no golden image (bless with --update-golden)")
+            continue
+        m = compare(read_png(str(g)), img)
+        cell.golden_metrics = m.to_dict()
+        ok, why = judge(m, _thresholds(cell.target, "golden"))
+        if not ok:
+            cell.status = "fail"
+            cell.reasons += [f"golden: {w}" for w in why]
+            cell.heatmap = str(work / "heatmaps" / f"golden-{Path(cell.image).stem}.png")
+            os.makedirs(Path(cell.heatmap).parent, exist_ok=True)
+            heatmap(read_png(str(g)), img, cell.heatmap)
+
+    # Cross tier: against the reference cell of the same frame (the first renderer's first target).
+    for i in range(len(frame_list)):
+        frame_cells = [c for c in report.cells if c.frame == i and c.image]
+        if len(frame_cells) < 2:
+            continue
+        ref = frame_cells[0]
+        ref_img = read_png(ref.image)
+        for cell in frame_cells[1:]:
+            img = read_png(cell.image)
+            m = compare(ref_img, img)
+            cell.cross_metrics = m.to_dict()
+            cell.cross_reference = ref.name
+            ok, why = judge(m, _thresholds(cell.target, "cross"))
+            if not ok:
+                cell.status = "fail"
+                cell.reasons += [f"vs {ref.name}: {w}" for w in why]
+                cell.heatmap = cell.heatmap or str(work / "heatmaps" / f"cross-{Path(cell.image).stem}.png")
+                os.makedirs(Path(cell.heatmap).parent, exist_ok=True)
+                heatmap(ref_img, img, cell.heatmap)
+    if keep:
+        (work / "report.json").write_text(json.dumps(report.to_dict(), indent=2) + "\n")
+    return report
+
+
+def format_table(report: Report) -> str:
+    """Renderer × target × frame with metrics and times, one line per cell."""
+    head = f"{'cell':<24} {'status':<11} {'golden max':>10} {'cross FLIP':>10} {'tolerant':>9} " \
+           f"{'init ms':>8} {'pipe ms':>8} {'frame ms':>9}"
+    lines = [f"prism validate {report.source} (program {report.program}, scene {report.scene})", head,
+             "-" * len(head)]
+    for c in report.cells:
+        gm = c.golden_metrics["max_diff"] if c.golden_metrics else "-"
+        cf = f"{c.cross_metrics['flip_mean']:.4f}" if c.cross_metrics else ("ref" if c.image else "-")
+        tol = f"{c.cross_metrics['tolerant_fail_share']:.4f}" if c.cross_metrics else "-"
+        lines.append(f"{c.name:<24} {c.status:<11} {gm!s:>10} {cf:>10} {tol:>9} "
+                     f"{c.init_ms:8.1f} {c.pipeline_ms:8.1f} {c.frame_ms:9.1f}")
+        for why in c.reasons:
+            lines.append(f"    {why}")
+    n_pass = sum(c.status == "pass" for c in report.cells)
+    lines.append(f"{n_pass}/{len(report.cells)} cells pass" + ("" if report.passed else "  -> FAILED"))
+    return "\n".join(lines)
