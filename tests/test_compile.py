@@ -103,7 +103,7 @@ def test_cube_reflection_vertex_inputs_and_varyings():
 def test_clip_space_fixups_recorded_and_applied():
     prog = toolchain.compile(str(CUBE)).programs["cube"]
     cs = prog.reflection["clip_space"]
-    assert cs["spirv"] == {"y": "down", "z": "0..1", "flip_y": True, "remap_z": "to_zero_one"}
+    assert cs["spirv"] == {"y": "down", "z": "0..1", "flip_y": True, "remap_z": "to_zero_one", "mirrored": False}
     assert cs["wgsl"]["flip_y"] is False and cs["wgsl"]["remap_z"] == "to_zero_one"
     assert cs["glsl330"]["flip_y"] is False and cs["glsl330"]["remap_z"] is False
     mod = Module.from_bytes(prog.outputs["spirv"]["vertex"].code)

@@ -175,9 +175,9 @@ VK_EXPECTED = {
             {"location": 2, "binding": 1, "format": "VK_FORMAT_R32G32B32_SFLOAT", "offset": 0, "name": "offset"},
             {"location": 3, "binding": 1, "format": "VK_FORMAT_R8G8B8A8_UNORM", "offset": 12, "name": "tint"}]},
     "inputAssemblyState": {"topology": "VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST", "primitiveRestartEnable": False},
-    # declared cw, spirv flips Y -> counter-clockwise for Vulkan
+    # declared cw; the spirv code's y fix-up keeps the image upright, so Vulkan keeps cw
     "rasterizationState": {"polygonMode": "VK_POLYGON_MODE_FILL", "cullMode": "VK_CULL_MODE_BACK_BIT",
-                           "frontFace": "VK_FRONT_FACE_COUNTER_CLOCKWISE", "lineWidth": 1.0},
+                           "frontFace": "VK_FRONT_FACE_CLOCKWISE", "lineWidth": 1.0},
     "multisampleState": {"rasterizationSamples": "VK_SAMPLE_COUNT_1_BIT"},
     "depthStencilState": {"depthTestEnable": True, "depthWriteEnable": False,
                           "depthCompareOp": "VK_COMPARE_OP_LESS_OR_EQUAL"},
