@@ -4,7 +4,8 @@ Request (JSON)::
 
     {"op": "draw", "artifacts": DIR, "program": NAME, "target": TARGET, "scene": SCENE_TOML,
      "frames": [t0, t1, ...],    # optional, default: the scene's
-     "out_dir": DIR}
+     "out_dir": DIR,
+     "vertex_data": "declared"}  # optional: "descriptor" packs vertex data per the renderer's descriptor
 
 Result (merged into the worker's `{"status": "ok", ...}`)::
 
@@ -19,7 +20,9 @@ scene, and checks them against each other: a uniform member the shader reads but
 set, a texture the shader samples but the scene does not define, or a vertex attribute the pipeline
 lays out but the mesh lacks is a `PrismError` located at the scene file; mesh attributes, uniform
 values and textures the shader never reads are warnings. Renderers then ask the job for packed
-vertex buffers (in exactly the layout the descriptor gives), per-frame uniform block bytes
+vertex buffers (in the program's declared layout — what a host packing its vertex struct uses — while
+the pipeline's vertex input state comes from the descriptor, so a wrong offset/stride/format in one
+descriptor shows up as a wrong image on that renderer only), per-frame uniform block bytes
 (`pack_uniform_block`) and texture pixels, and build only what the descriptor names.
 """
 from __future__ import annotations
@@ -160,6 +163,7 @@ class DrawJob:
     frames: list[float]
     out_dir: Path
     warnings: list[str] = field(default_factory=list)
+    vertex_data: str = "declared"    # where the vertex data layout comes from: declared | descriptor
 
     # -- sources
     def source(self, stage: str) -> str:
@@ -206,9 +210,37 @@ class DrawJob:
     def instance_count(self) -> int:
         return int(self.mesh.instance_count or 1)
 
+    def data_layout(self, descriptor_layout: list[VertexBufferLayout]) -> list[VertexBufferLayout]:
+        """The layout the vertex DATA is packed in. Default ("declared"): the program's declared layout
+        (reflection vertex inputs + `@pipeline` attribute hints, resolved by `toolchain.pipeline.state`
+        exactly as a host packing its vertex struct would), the same for every renderer, so a
+        descriptor whose offsets/strides/formats disagree with it renders a wrong image. With the
+        request's `"vertex_data": "descriptor"`: the renderer's own descriptor layout (self-consistent)."""
+        if self.vertex_data == "descriptor":
+            return descriptor_layout
+        from toolchain.pipeline.state import parse_state
+        read = None
+        spv = self.artifacts / self.program / "vertex.spirv.spv"
+        try:
+            from toolchain.pipeline import read_vertex_inputs
+            read = read_vertex_inputs(spv.read_bytes()) if spv.is_file() else None
+        except Exception:  # noqa: BLE001 - fall back to the descriptor's attribute names
+            read = None
+        if read is None:
+            read = {a.name for b in descriptor_layout for a in b.attributes}
+        try:
+            st = parse_state(self.program, self.reflection.get("pipeline", []), self.reflection, read_inputs=read)
+        except Exception as e:  # noqa: BLE001
+            self.warnings.append(f"cannot resolve the declared vertex layout ({e}); packing per the descriptor")
+            return descriptor_layout
+        return [VertexBufferLayout(b.index, b.stride, b.step, [Attr(a.name, a.location, a.format, a.offset)
+                                                               for a in b.attributes]) for b in st.buffers]
+
     def vertex_buffers(self, layout: list[VertexBufferLayout]) -> dict[int, bytes]:
-        """Per buffer index, the bytes of the mesh's attributes interleaved exactly as `layout` says
-        (stride, attribute offsets and formats); per-instance buffers from the instance attributes."""
+        """Per buffer index, the bytes of the mesh's attributes interleaved as `data_layout(layout)`
+        says (stride, attribute offsets and formats); per-instance buffers from the instance attributes.
+        `layout` is the renderer's descriptor layout (see `data_layout`)."""
+        layout = self.data_layout(layout)
         out = {}
         for b in layout:
             src = self.mesh.instance_attributes if b.step == "instance" else self.mesh.attributes
@@ -326,6 +358,9 @@ def load_job(request: dict, renderer: str, api: str, targets) -> DrawJob:
     frames = [float(f) for f in (request.get("frames") or scene.frames or [0.0])]
     mesh = scene.mesh_data()
     job = DrawJob(renderer, api, target, art, program, prog, stages, desc, scene, mesh, frames, out_dir)
+    job.vertex_data = request.get("vertex_data", "declared")
+    if job.vertex_data not in ("declared", "descriptor"):
+        raise ValueError(f"`vertex_data` must be \"declared\" or \"descriptor\", got {job.vertex_data!r}")
 
     # uniforms: read-but-unset -> scene error, set-but-unread -> warning
     blocks = job.uniform_blocks() + job.push_constant_blocks()
