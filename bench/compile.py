@@ -126,6 +126,7 @@ def generate(n: int, out: Path) -> list[Path]:
         p = out / f"{name}_{i:03d}.glsl"
         p.write_text(text.replace("// variant", f"// variant {i}"))
         paths.append(p)
+    shutil.copytree(ROOT / "shaders" / "include", out / "include", dirs_exist_ok=True)
     for p in sorted((ROOT / "shaders").glob("*.glsl")):
         dst = out / p.name
         shutil.copy(p, dst)

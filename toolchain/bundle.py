@@ -14,6 +14,12 @@ REFLECTION_SCHEMA = "prism-reflection/1"
 MANIFEST_SCHEMA = "prism-manifest/1"
 
 
+def _json(obj) -> bytes:
+    """Compact JSON (the C encoder: `indent` would fall back to the pure-Python one, 10x slower);
+    `python -m json.tool FILE` pretty-prints."""
+    return (json.dumps(obj, separators=(",", ":")) + "\n").encode()
+
+
 @dataclass
 class StageOutput:
     target: str
@@ -67,9 +73,9 @@ class Bundle:
                 for o in stages.values():
                     out[o.file] = o.code if isinstance(o.code, bytes) else o.code.encode()
             for api, desc in p.descriptors.items():
-                out[f"{name}/pipeline.{api}.json"] = (json.dumps(desc, indent=2) + "\n").encode()
-        out["reflection.json"] = (json.dumps(self.reflection(), indent=2) + "\n").encode()
-        out["manifest.json"] = (json.dumps(self.manifest(), indent=2) + "\n").encode()
+                out[f"{name}/pipeline.{api}.json"] = _json(desc)
+        out["reflection.json"] = _json(self.reflection())
+        out["manifest.json"] = _json(self.manifest())
         return out
 
     def write(self, out_dir: str | Path) -> Path:

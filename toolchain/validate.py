@@ -3,7 +3,7 @@
     artifacts (compiled, with descriptors) + scene
       -> one worker process per (renderer, target), all frames        (toolchain.render.runner)
       -> golden tier: the same renderer against its golden image      (exact or ±1/255)
-      -> cross tier: every cell against the reference cell's image    (tolerant: FLIP, CTS compare)
+      -> cross tier: every cell against the frame's consensus image   (tolerant: FLIP, CTS compare)
       -> cells with status, metrics and timings; heatmaps for failures
 
 Thresholds come from the target profiles (`[thresholds.golden]`, `[thresholds.cross]`), not from code.
@@ -218,16 +218,19 @@ def validate(source: str, *, renderers: list[str] | None = None, scene: str | No
             os.makedirs(Path(cell.heatmap).parent, exist_ok=True)
             heatmap(read_png(str(g)), img, cell.heatmap)
 
-    # Cross tier: against the reference cell of the same frame (the first renderer's first target).
+    # Cross tier: against the frame's consensus image, so one broken renderer cannot fail the others.
     for i in range(len(frame_list)):
         frame_cells = [c for c in report.cells if c.frame == i and c.image]
         if len(frame_cells) < 2:
             continue
-        ref = frame_cells[0]
-        ref_img = read_png(ref.image)
-        for cell in frame_cells[1:]:
-            img = read_png(cell.image)
-            m = compare(ref_img, img)
+        images = {c.name: read_png(c.image) for c in frame_cells}
+        # Cells that already failed against their own golden do not vote for the reference.
+        voters = [c for c in frame_cells if c.status == "pass"] or frame_cells
+        ref = _consensus(voters, images)
+        for cell in frame_cells:
+            if cell is ref:
+                continue
+            m = compare(images[ref.name], images[cell.name])
             cell.cross_metrics = m.to_dict()
             cell.cross_reference = ref.name
             ok, why = judge(m, _thresholds(cell.target, "cross"))
@@ -236,10 +239,32 @@ def validate(source: str, *, renderers: list[str] | None = None, scene: str | No
                 cell.reasons += [f"vs {ref.name}: {w}" for w in why]
                 cell.heatmap = cell.heatmap or str(work / "heatmaps" / f"cross-{Path(cell.image).stem}.png")
                 os.makedirs(Path(cell.heatmap).parent, exist_ok=True)
-                heatmap(ref_img, img, cell.heatmap)
+                heatmap(images[ref.name], images[cell.name], cell.heatmap)
     if keep:
         (work / "report.json").write_text(json.dumps(report.to_dict(), indent=2) + "\n")
     return report
+
+
+def _consensus(cells: list[Cell], images: dict) -> Cell:
+    """The cell that agrees (tolerant compare, cheap metrics) with the most others; ties -> first."""
+    from .render.compare import compare
+
+    def agree(a: Cell, b: Cell) -> bool:
+        x, y = images[a.name], images[b.name]
+        if x.shape == y.shape and (x == y).all():
+            return True
+        if x.shape != y.shape:
+            return False
+        m = compare(x, y, flip=False)
+        return m.tolerant_fail_share <= DEFAULT_CROSS["tolerant_fail_share"]
+
+    votes = {c.name: 0 for c in cells}
+    for k, a in enumerate(cells):
+        for b in cells[k + 1:]:
+            if agree(a, b):
+                votes[a.name] += 1
+                votes[b.name] += 1
+    return max(cells, key=lambda c: votes[c.name])  # max() keeps the first of equals
 
 
 def format_table(report: Report) -> str:
