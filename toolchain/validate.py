@@ -129,7 +129,18 @@ def validate(source: str, *, renderers: list[str] | None = None, scene: str | No
              golden_dir: str | None = None, targets: list[str] | None = None, jobs: int = 2,
              timeout: float = 120.0) -> Report:
     """Compile (unless `source` is an artifact directory), render every cell, compare, judge."""
-    from .render.compare import compare, heatmap, judge, read_png
+    from .render.compare import compare as _compare, heatmap, judge, read_png
+
+    memo: dict = {}
+
+    def compare(a, b, **kw):
+        """compare() memoised on image content: identical pairs (common across drivers) cost once."""
+        import hashlib
+        key = (hashlib.sha1(a.tobytes()).digest(), hashlib.sha1(b.tobytes()).digest(), a.shape, b.shape,
+               tuple(sorted(kw.items())))
+        if key not in memo:
+            memo[key] = _compare(a, b, **kw)
+        return memo[key]
     from .render.runner import run_renderer
     from .render.scene import load_scene
 
@@ -162,14 +173,23 @@ def validate(source: str, *, renderers: list[str] | None = None, scene: str | No
     if not jobs_list:
         raise PrismError(Diagnostic(str(source), 0, 0, "no compiled target is consumed by the chosen renderers"))
 
-    def run(job):
-        r, t = job
-        request = {"op": "draw", "artifacts": str(art), "program": program, "target": t, "scene": scene_file,
-                   "frames": frame_list, "out_dir": str(images_dir)}
-        return job, run_renderer(r, request, timeout=timeout)
+    by_renderer: dict[str, list[str]] = {}
+    for r, t in jobs_list:
+        by_renderer.setdefault(r, []).append(t)
 
+    def run(r: str):
+        """All of one renderer's targets in one worker process."""
+        reqs = [{"op": "draw", "artifacts": str(art), "program": program, "target": t, "scene": scene_file,
+                 "frames": frame_list, "out_dir": str(images_dir)} for t in by_renderer[r]]
+        res = run_renderer(r, {"op": "batch", "requests": reqs}, timeout=timeout * len(reqs))
+        per_target = res.get("results") if res.get("status") == "ok" else [res] * len(reqs)
+        return [((r, t), one) for t, one in zip(by_renderer[r], per_target)]
+
+    # The slowest renderer first, so the others fill the second worker meanwhile.
+    order = sorted(by_renderer, key=lambda r: r != "wgpu")
     with ThreadPoolExecutor(max(1, jobs)) as ex:
-        results = list(ex.map(run, jobs_list))
+        results = [item for group in ex.map(run, order) for item in group]
+    results.sort(key=lambda item: jobs_list.index(item[0]))
 
     for (r, t), res in results:
         status = res.get("status", "error")

@@ -99,7 +99,9 @@ def compare(ref: np.ndarray, test: np.ndarray, *, threshold: int = 4, tolerance:
     m = Metrics(width=w, height=h, channels=c, max_diff=int(d.max()) if d.size else 0, mae=float(d.mean()),
                 threshold=threshold, over_threshold_count=over, over_threshold_share=over / n, psnr=psnr,
                 tolerant_fail_count=tol_fail, tolerant_fail_share=tol_fail / n)
-    if flip:
+    if flip and m.max_diff == 0:  # identical: FLIP is 0 by definition; skip the expensive evaluation
+        m.flip_mean = m.flip_p99 = 0.0
+    elif flip:
         fmap = flip_map(a, b)
         m.flip_mean = float(fmap.mean())
         m.flip_p99 = float(np.percentile(fmap, 99))

@@ -47,8 +47,15 @@ def load_backend(name: str):
 
 
 def handle(name: str, request: dict) -> dict:
+    """One request; `{"op": "batch", "requests": [...]}` runs several in this one process and
+    returns `{"status": "ok", "results": [...]}` (saves a process start per request)."""
     from toolchain.render.backends import BUILTIN, RendererUnavailable
 
+    if request.get("op") == "batch":
+        t0 = time.perf_counter()
+        results = [handle(name, r) for r in request.get("requests", [])]
+        return {"status": "ok", "renderer": name, "results": results,
+                "worker_ms": round((time.perf_counter() - t0) * 1000.0, 3)}
     t0 = time.perf_counter()
     try:
         mod = load_backend(name)
