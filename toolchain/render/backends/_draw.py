@@ -5,7 +5,9 @@ Request (JSON)::
     {"op": "draw", "artifacts": DIR, "program": NAME, "target": TARGET, "scene": SCENE_TOML,
      "frames": [t0, t1, ...],    # optional, default: the scene's
      "out_dir": DIR,
-     "vertex_data": "declared"}  # optional: "descriptor" packs vertex data per the renderer's descriptor
+     "vertex_data": "declared",  # optional: "descriptor" packs vertex data per the renderer's descriptor
+     "readback": "rgba8",        # optional: "float32" reads an RGBA32F / R32F colour target back as floats
+     "uniform_files": {BLOCK: PATH}}  # optional: raw bytes for a uniform block (instead of scene values)
 
 Result (merged into the worker's `{"status": "ok", ...}`)::
 
@@ -13,6 +15,12 @@ Result (merged into the worker's `{"status": "ok", ...}`)::
      "timings": {"init_ms", "pipeline_ms", "frames_ms": [...]},
      "images": ["OUT_DIR/<renderer>-<target>-f<i>.png", ...], "frames": [...],
      "width", "height", "warnings": [...]}
+
+With `"readback": "float32"` (the precision probes, `toolchain/precision/`) the program's colour target
+must be `rgba32float` or `r32float` (`@pipeline P color_format[0]=rgba32float`); each frame is read
+back as raw float32 and written as `OUT_DIR/<renderer>-<target>-f<i>.npy` (H, W, C), top row first,
+and "images" lists the .npy paths. `"uniform_files"` gives a uniform block's bytes verbatim (a file of
+std140 data, e.g. a `uvec4 data[N]` input table), so the scene need not set its members.
 
 `load_job` reads manifest.json (the target's stage files and entry points), reflection.json (uniform
 blocks, textures, samplers), the API's pipeline descriptor (`toolchain.descriptors.load`) and the
@@ -164,6 +172,8 @@ class DrawJob:
     out_dir: Path
     warnings: list[str] = field(default_factory=list)
     vertex_data: str = "declared"    # where the vertex data layout comes from: declared | descriptor
+    readback: str = "rgba8"          # rgba8 (PNG) | float32 (.npy, RGBA32F / R32F target)
+    raw_uniforms: dict = field(default_factory=dict)   # block name -> bytes (request "uniform_files")
 
     # -- sources
     def source(self, stage: str) -> str:
@@ -279,7 +289,11 @@ class DrawJob:
         values = self.scene.uniform_values(t)
         out = {}
         for b in self.uniform_blocks() + self.push_constant_blocks():
-            data = pack_uniform_block(b, values, file=self.scene.path, lines=self.scene._lines)
+            raw = self.raw_uniforms.get(b["name"], self.raw_uniforms.get(b.get("instance") or "\0"))
+            if raw is not None:
+                data = bytes(raw[:int(b["size"])]) + bytes(max(0, int(b["size"]) - len(raw)))
+            else:
+                data = pack_uniform_block(b, values, file=self.scene.path, lines=self.scene._lines)
             pad = (-len(data)) % 16
             out[b["name"]] = data + bytes(pad)
         return out
@@ -308,7 +322,32 @@ class DrawJob:
 
     # -- output
     def image_path(self, i: int) -> str:
-        return str(self.out_dir / f"{self.renderer}-{self.target}-f{i}.png")
+        ext = "npy" if self.readback == "float32" else "png"
+        return str(self.out_dir / f"{self.renderer}-{self.target}-f{i}.{ext}")
+
+    def save_frame(self, i: int, img: np.ndarray) -> str:
+        """Write frame `i` (uint8 RGBA -> PNG, float32 -> .npy) and return its path."""
+        path = self.image_path(i)
+        if self.readback == "float32":
+            np.save(path, np.ascontiguousarray(img, dtype=np.float32))
+        else:
+            from toolchain.render.compare import write_png
+            write_png(path, img)
+        return path
+
+    def check_color_formats(self, formats: list[str], rgba8: str, floats: dict[str, int]) -> int:
+        """The descriptor's colour formats against the readback mode: one `rgba8` target (PNG), or with
+        readback float32 one of `floats` (format -> components). Returns the component count."""
+        if self.readback == "float32":
+            if len(formats) == 1 and formats[0] in floats:
+                return floats[formats[0]]
+            raise ValueError(f"{self.renderer}: readback float32 needs one {' or '.join(floats)} colour target, "
+                             f"the descriptor has {formats} (declare @pipeline {self.program} "
+                             f"color_format[0]=rgba32float)")
+        if formats != [rgba8]:
+            raise ValueError(f"{self.renderer}: only one {rgba8} colour target is supported, the descriptor has "
+                             f"{formats}")
+        return 4
 
     def result(self, info: dict, init_ms: float, pipeline_ms: float, frames_ms: list[float],
                images: list[str], **extra) -> dict:
@@ -362,8 +401,15 @@ def load_job(request: dict, renderer: str, api: str, targets) -> DrawJob:
     if job.vertex_data not in ("declared", "descriptor"):
         raise ValueError(f"`vertex_data` must be \"declared\" or \"descriptor\", got {job.vertex_data!r}")
 
+    job.readback = request.get("readback", "rgba8")
+    if job.readback not in ("rgba8", "float32"):
+        raise ValueError(f"`readback` must be \"rgba8\" or \"float32\", got {job.readback!r}")
+    for name, path in (request.get("uniform_files") or {}).items():
+        job.raw_uniforms[name] = Path(path).read_bytes()
+
     # uniforms: read-but-unset -> scene error, set-but-unread -> warning
-    blocks = job.uniform_blocks() + job.push_constant_blocks()
+    blocks = [b for b in job.uniform_blocks() + job.push_constant_blocks()
+              if b["name"] not in job.raw_uniforms and (b.get("instance") or "\0") not in job.raw_uniforms]
     errs, warns = check_scene_uniforms(blocks, scene.uniforms)
     job.warnings += warns
     if errs:

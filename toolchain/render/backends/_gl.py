@@ -4,9 +4,10 @@ from __future__ import annotations
 import numpy as np
 
 
-def create_target(ctx, w: int, h: int, *, depth: bool = True):
-    """An FBO with an RGBA8 colour renderbuffer (+ 32-bit float depth), bound and with the viewport set."""
-    color = ctx.renderbuffer((w, h), components=4, dtype="f1")
+def create_target(ctx, w: int, h: int, *, depth: bool = True, components: int = 4, dtype: str = "f1"):
+    """An FBO with an RGBA8 colour renderbuffer (`dtype` "f4": RGBA32F / R32F with `components` 4 / 1)
+    (+ 32-bit float depth), bound and with the viewport set."""
+    color = ctx.renderbuffer((w, h), components=components, dtype=dtype)
     depth_rb = ctx.depth_renderbuffer((w, h)) if depth else None
     fbo = ctx.framebuffer(color_attachments=[color], depth_attachment=depth_rb)
     fbo.use()
@@ -18,6 +19,12 @@ def readback(fbo, w: int, h: int) -> np.ndarray:
     """uint8 (H, W, 4), row 0 = top of the image (GL's rows start at the bottom, so flip)."""
     data = fbo.read(viewport=(0, 0, w, h), components=4, alignment=1, dtype="f1")
     return np.frombuffer(data, np.uint8).reshape(h, w, 4)[::-1].copy()
+
+
+def readback_float(fbo, w: int, h: int, components: int = 4) -> np.ndarray:
+    """float32 (H, W, components), row 0 = top of the image."""
+    data = fbo.read(viewport=(0, 0, w, h), components=components, alignment=1, dtype="f4")
+    return np.frombuffer(data, np.float32).reshape(h, w, components)[::-1].copy()
 
 
 def gl_info(ctx) -> dict:
@@ -38,16 +45,15 @@ def draw(ctx, job, info: dict, init_ms: float) -> dict:
 
     from toolchain import descriptors
     from toolchain.render.backends._draw import Timer, layout_from_gl
-    from toolchain.render.compare import write_png
-
     desc = job.descriptor
     fb = desc.get("framebuffer", {})
     cfmt = fb.get("colorFormats", ["GL_RGBA8"])
-    if cfmt != ["GL_RGBA8"]:
-        raise ValueError(f"{job.renderer}: only one GL_RGBA8 colour target is supported, the descriptor has {cfmt}")
+    ncomp = job.check_color_formats(cfmt, "GL_RGBA8", {"GL_RGBA32F": 4, "GL_R32F": 1})
+    floats = job.readback == "float32"
     w, h = job.width, job.height
     tm = Timer()
-    fbo = create_target(ctx, w, h, depth=bool(fb.get("depthFormat")))
+    fbo = create_target(ctx, w, h, depth=bool(fb.get("depthFormat")), components=ncomp,
+                        dtype="f4" if floats else "f1")
     prog = ctx.program(vertex_shader=job.source("vertex"), fragment_shader=job.source("fragment"))
     members = set(prog)
     # uniform blocks at the descriptor's binding points (glUniformBlockBinding)
@@ -105,7 +111,7 @@ def draw(ctx, job, info: dict, init_ms: float) -> dict:
         fbo.depth_mask = st["depth_mask"]
         fbo.use()
         vao.render(mode=st["mode"], vertices=job.vertex_count, instances=job.instance_count)
-        return readback(fbo, w, h)
+        return readback_float(fbo, w, h, ncomp) if floats else readback(fbo, w, h)
 
     # Mesa compiles the shader variants at the first draw: one warm-up draw belongs to pipeline creation
     frame(job.frames[0] if job.frames else 0.0)
@@ -116,9 +122,7 @@ def draw(ctx, job, info: dict, init_ms: float) -> dict:
         tm.ms()
         img = frame(t)
         frames_ms.append(tm.ms())
-        path = job.image_path(i)
-        write_png(path, img)
-        images.append(path)
+        images.append(job.save_frame(i, img))
     for obj in [vao, prog, fbo, *vbos.values(), *(b for _n, _b, b in ubos), *(t for t, _u in textures)] + \
             ([ibo] if ibo else []):
         try:

@@ -165,9 +165,10 @@ class Target:
     color_format: int
 
 
-def _create_target(ctx: VkContext, w: int, h: int, *, depth: bool = True, depth_format: int | None = None) -> Target:
+def _create_target(ctx: VkContext, w: int, h: int, *, depth: bool = True, depth_format: int | None = None,
+                   color_format: int | None = None) -> Target:
     vk = ctx.vk
-    cf = vk.VK_FORMAT_R8G8B8A8_UNORM
+    cf = vk.VK_FORMAT_R8G8B8A8_UNORM if color_format is None else color_format
     color = ctx.create_image(w, h, cf, vk.VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | vk.VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                              vk.VK_IMAGE_ASPECT_COLOR_BIT)
     attachments = [vk.VkAttachmentDescription(
@@ -221,11 +222,12 @@ def begin_render_pass(ctx: VkContext, cmd, target: Target, clear) -> None:
         clearValueCount=len(clears), pClearValues=clears), vk.VK_SUBPASS_CONTENTS_INLINE)
 
 
-def _readback(ctx: VkContext, target: Target) -> np.ndarray:
-    """Colour attachment (in TRANSFER_SRC_OPTIMAL, after the render pass) -> uint8 (H, W, 4), top row first."""
+def _readback(ctx: VkContext, target: Target, texel_bytes: int = 4) -> np.ndarray:
+    """Colour attachment (in TRANSFER_SRC_OPTIMAL, after the render pass) -> uint8 (H, W, texel_bytes), top row
+    first (callers view float formats as float32)."""
     vk = ctx.vk
     w, h = target.width, target.height
-    size = w * h * 4
+    size = w * h * texel_bytes
     buf, mem = ctx.create_buffer(size, vk.VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                  vk.VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | vk.VK_MEMORY_PROPERTY_HOST_COHERENT_BIT)
     try:
@@ -236,7 +238,7 @@ def _readback(ctx: VkContext, target: Target) -> np.ndarray:
                                                              baseArrayLayer=0, layerCount=1),
                 imageOffset=vk.VkOffset3D(0, 0, 0), imageExtent=vk.VkExtent3D(w, h, 1))]))
         data = vk.vkMapMemory(ctx.device, mem, 0, size, 0)
-        img = np.frombuffer(bytes(data), np.uint8).reshape(h, w, 4).copy()
+        img = np.frombuffer(bytes(data), np.uint8).reshape(h, w, texel_bytes).copy()
         vk.vkUnmapMemory(ctx.device, mem)
     finally:
         vk.vkDestroyBuffer(ctx.device, buf, None)
@@ -360,7 +362,6 @@ def _draw(ctx: VkContext, job, init_ms: float) -> dict:
     """Render a `_draw.DrawJob` from the SPIR-V + pipeline.vulkan.json (via `descriptors.vulkan_create_infos`)."""
     from toolchain import descriptors
     from toolchain.render.backends._draw import Timer, layout_from_vulkan
-    from toolchain.render.compare import write_png
 
     vk = ctx.vk
     dev = ctx.device
@@ -368,11 +369,12 @@ def _draw(ctx: VkContext, job, init_ms: float) -> dict:
     d = ctx._destroy
     tm = Timer()
     infos = descriptors.vulkan_create_infos(desc, vk)
-    if infos["color_formats"] != [vk.VK_FORMAT_R8G8B8A8_UNORM]:
-        raise ValueError(f"lavapipe: only one R8G8B8A8_UNORM colour target is supported, the descriptor has "
-                         f"{desc['renderTargets']['colorFormats']}")
+    ncomp = job.check_color_formats(list(desc["renderTargets"]["colorFormats"]), "VK_FORMAT_R8G8B8A8_UNORM",
+                                    {"VK_FORMAT_R32G32B32A32_SFLOAT": 4, "VK_FORMAT_R32_SFLOAT": 1})
+    floats = job.readback == "float32"
     w, h = job.width, job.height
-    target = _create_target(ctx, w, h, depth=infos["depth_format"] is not None, depth_format=infos["depth_format"])
+    target = _create_target(ctx, w, h, depth=infos["depth_format"] is not None, depth_format=infos["depth_format"],
+                            color_format=infos["color_formats"][0])
 
     modules = {}
     for stage in ("vertex", "fragment"):
@@ -502,6 +504,8 @@ def _draw(ctx: VkContext, job, init_ms: float) -> dict:
                 vk.vkCmdDraw(cmd, job.vertex_count, job.instance_count, 0, 0)
             vk.vkCmdEndRenderPass(cmd)
         ctx.submit(record)
+        if floats:
+            return _readback(ctx, target, 4 * ncomp).view(np.float32).reshape(h, w, ncomp)
         img = _readback(ctx, target)
         return img
 
@@ -514,9 +518,7 @@ def _draw(ctx: VkContext, job, init_ms: float) -> dict:
         tm.ms()
         img = frame(t)
         frames_ms.append(tm.ms())
-        path = job.image_path(i)
-        write_png(path, img)
-        images.append(path)
+        images.append(job.save_frame(i, img))
     del keep
     return job.result(_info(ctx, init_ms), init_ms, pipeline_ms, frames_ms, images,
                       pipeline_includes_warmup_draw=True)

@@ -91,15 +91,16 @@ class Target:
     format: str
 
 
-def _create_target(c: WgpuContext, w: int, h: int, *, depth: bool = True, depth_format: str | None = None) -> Target:
+def _create_target(c: WgpuContext, w: int, h: int, *, depth: bool = True, depth_format: str | None = None,
+                   color_format: str = "rgba8unorm") -> Target:
     wgpu = c.wgpu
-    color = c.device.create_texture(size=(w, h, 1), format=wgpu.TextureFormat.rgba8unorm,
+    color = c.device.create_texture(size=(w, h, 1), format=color_format,
                                     usage=wgpu.TextureUsage.RENDER_ATTACHMENT | wgpu.TextureUsage.COPY_SRC)
     d = None
     if depth:
         d = c.device.create_texture(size=(w, h, 1), format=depth_format or wgpu.TextureFormat.depth32float,
                                     usage=wgpu.TextureUsage.RENDER_ATTACHMENT)
-    return Target(w, h, color, d, "rgba8unorm")
+    return Target(w, h, color, d, color_format)
 
 
 def begin_render_pass(c: WgpuContext, encoder, target: Target, clear):
@@ -120,6 +121,20 @@ def _readback(c: WgpuContext, target: Target) -> np.ndarray:
     arr = np.frombuffer(bytes(data), np.uint8)
     row = arr.size // h
     return arr.reshape(h, row)[:, :w * 4].reshape(h, w, 4).copy()
+
+
+_FLOAT_FORMATS = {"rgba32float": 4, "r32float": 1}
+
+
+def _readback_float(c: WgpuContext, target: Target) -> np.ndarray:
+    """An rgba32float / r32float target -> float32 (H, W, C), top row first."""
+    w, h = target.width, target.height
+    n = _FLOAT_FORMATS[target.format]
+    data = c.device.queue.read_texture({"texture": target.color, "mip_level": 0, "origin": (0, 0, 0)},
+                                       {"offset": 0, "bytes_per_row": w * 4 * n}, (w, h, 1))
+    arr = np.frombuffer(bytes(data), np.uint8)
+    row = arr.size // h
+    return arr.reshape(h, row)[:, :w * 4 * n].copy().view(np.float32).reshape(h, w, n)
 
 
 def _info(c: WgpuContext, init_ms: float) -> dict:
@@ -182,19 +197,19 @@ def _draw(c: WgpuContext, job, init_ms: float) -> dict:
     """Render a `_draw.DrawJob` from the WGSL + pipeline.webgpu.json (via `descriptors.wgpu_pipeline_kwargs`)."""
     from toolchain import descriptors
     from toolchain.render.backends._draw import Timer, layout_from_webgpu
-    from toolchain.render.compare import write_png
 
     wgpu = c.wgpu
     dev = c.device
     desc = job.descriptor
     targets = desc.get("fragment", {}).get("targets", [])
-    if [t.get("format") for t in targets] != ["rgba8unorm"]:
-        raise ValueError(f"wgpu: only one rgba8unorm colour target is supported, the descriptor has "
-                         f"{[t.get('format') for t in targets]}")
+    cfmts = [t.get("format") for t in targets]
+    job.check_color_formats(cfmts, "rgba8unorm", _FLOAT_FORMATS)
+    floats = job.readback == "float32"
     w, h = job.width, job.height
     tm = Timer()
     ds = desc.get("depthStencil")
-    target = _create_target(c, w, h, depth=ds is not None, depth_format=ds["format"] if ds else None)
+    target = _create_target(c, w, h, depth=ds is not None, depth_format=ds["format"] if ds else None,
+                            color_format=cfmts[0])
     vs = dev.create_shader_module(label=f"{job.program}.vertex", code=job.source("vertex"))
     fs = dev.create_shader_module(label=f"{job.program}.fragment", code=job.source("fragment"))
     playout, bgls = descriptors.wgpu_pipeline_layout(desc, dev)
@@ -270,7 +285,7 @@ def _draw(c: WgpuContext, job, init_ms: float) -> dict:
             rp.draw(job.vertex_count, job.instance_count)
         rp.end()
         dev.queue.submit([enc.finish()])
-        img = _readback(c, target)
+        img = _readback_float(c, target) if floats else _readback(c, target)
         return img
 
     # drivers finish compiling (and warm their copy paths) on the first draw: it counts as pipeline creation
@@ -282,8 +297,6 @@ def _draw(c: WgpuContext, job, init_ms: float) -> dict:
         tm.ms()
         img = frame(t)
         frames_ms.append(tm.ms())
-        path = job.image_path(i)
-        write_png(path, img)
-        images.append(path)
+        images.append(job.save_frame(i, img))
     return job.result(_info(c, init_ms), init_ms, pipeline_ms, frames_ms, images,
                       pipeline_includes_warmup_draw=True)
