@@ -944,11 +944,11 @@ def test_stage_files_errors(tmp_path):
         load_stage_files([a, b])
     d = ei.value.diagnostics[0]
     assert d.file == str(b) and "two vertex stage files" in d.message
-    x = write(tmp_path, "a.geom", VERT)
+    x = write(tmp_path, "a.tesc", VERT)
     with pytest.raises(PrismError) as ei:
         load_stage_files([a, x])
     assert ei.value.diagnostics[0].file == str(x)
-    assert "unknown stage file extension '.geom'" in ei.value.diagnostics[0].message
+    assert "unknown stage file extension '.tesc'" in ei.value.diagnostics[0].message
     c = write(tmp_path, "a.comp", "void main() {}\n")
     with pytest.raises(PrismError):
         load_stage_files([a, c])

@@ -37,4 +37,4 @@ def load_source(path, *, include_dirs=(), defines={}) -> SourceUnit:  # noqa: B0
         return load_stage_files([p])
     if ext == ".wgsl":
         return load_wgsl(p)
-    raise error(p, 0, 0, f"unknown source file extension '{ext}' (expected .glsl, .vert, .frag, .comp or .wgsl)")
+    raise error(p, 0, 0, f"unknown source file extension '{ext}' (expected .glsl, .vert, .frag, .comp, .geom or .wgsl)")

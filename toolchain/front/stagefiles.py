@@ -28,7 +28,7 @@ def load_stage_file(path) -> StageSource:
     ext = os.path.splitext(path)[1].lower()
     stage = STAGE_EXTENSIONS.get(ext)
     if stage is None:
-        raise error(path, 0, 0, f"unknown stage file extension '{ext}' (expected .vert, .frag or .comp)")
+        raise error(path, 0, 0, f"unknown stage file extension '{ext}' (expected .vert, .frag, .comp or .geom)")
     text = read_utf8(path)
     lines = split_lines(text)
     if not any(ln.strip() for ln in lines):
@@ -53,7 +53,7 @@ def load_stage_files(paths) -> SourceUnit:
         ext = os.path.splitext(p)[1].lower()
         stage = STAGE_EXTENSIONS.get(ext)
         if stage is None:
-            raise error(p, 0, 0, f"unknown stage file extension '{ext}' (expected .vert, .frag or .comp)")
+            raise error(p, 0, 0, f"unknown stage file extension '{ext}' (expected .vert, .frag, .comp or .geom)")
         if stage in stages:
             raise error(p, 0, 0, f"two {stage} stage files given ('{stages[stage].file}' and '{p}')")
         stages[stage] = load_stage_file(p)
