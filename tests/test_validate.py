@@ -179,3 +179,15 @@ def test_unknown_renderer_and_missing_scene(tmp_path, write):
     src = write("noscene.glsl", CUBE.read_text())
     r = prism("validate", src)
     assert r.returncode == 1 and "no scene file" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_thresholds_come_from_the_target_profiles(tmp_path):
+    profiles = tmp_path / "targets"
+    shutil.copytree(SHADERS.parent / "targets", profiles)
+    p = profiles / "wgsl.toml"
+    p.write_text(p.read_text().replace("[thresholds.golden]\nmax_diff = 1", "[thresholds.golden]\nmax_diff = -1"))
+    r = prism("validate", CUBE, "--renderers", "lavapipe,wgpu", "--golden-dir", GOLDEN, timeout=300,
+              env={"PRISM_TARGETS_DIR": str(profiles)})
+    assert r.returncode == 1
+    assert re.search(r"wgpu/wgsl/f0\s+fail", r.stdout) and "golden: max_diff 0 > -1" in r.stdout
+    assert re.search(r"lavapipe/spirv/f0\s+pass", r.stdout)

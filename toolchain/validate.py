@@ -21,6 +21,7 @@ from pathlib import Path
 from . import targets as targets_mod
 from .errors import Diagnostic, PrismError
 
+# Used only for a target whose profile has no [thresholds.*] table (the bundled profiles all have one).
 DEFAULT_GOLDEN = {"max_diff": 1}
 DEFAULT_CROSS = {"flip_mean": 0.04, "tolerant_fail_share": 0.01}
 RENDERERS = ("lavapipe", "osmesa", "egl", "wgpu")
