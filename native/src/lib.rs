@@ -38,14 +38,37 @@ fn to_bytes<'py>(py: Python<'py>, words: &[u32]) -> Bound<'py, PyBytes> {
     PyBytes::new(py, &out)
 }
 
-/// Versions of Prism's native core and of every linked library.
+#[repr(C)]
+struct GlslangVersion {
+    major: std::os::raw::c_int,
+    minor: std::os::raw::c_int,
+    patch: std::os::raw::c_int,
+    flavor: *const std::os::raw::c_char,
+}
+
+unsafe extern "C" {
+    fn glslang_get_version(version: *mut GlslangVersion);
+    fn spvSoftwareVersionString() -> *const std::os::raw::c_char;
+    fn spvc_get_version(major: *mut u32, minor: *mut u32, patch: *mut u32);
+}
+
+/// Versions of Prism's native core and of every linked library (the libraries' own version strings,
+/// with the crate versions that vendor them).
 #[pyfunction]
 fn versions<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
+    let (glslang, spirv_tools, spirv_cross) = unsafe {
+        let mut v = GlslangVersion { major: 0, minor: 0, patch: 0, flavor: std::ptr::null() };
+        glslang_get_version(&mut v);
+        let tools = std::ffi::CStr::from_ptr(spvSoftwareVersionString()).to_string_lossy().into_owned();
+        let (mut a, mut b, mut c) = (0u32, 0u32, 0u32);
+        spvc_get_version(&mut a, &mut b, &mut c);
+        (format!("{}.{}.{}", v.major, v.minor, v.patch), tools, format!("C API {a}.{b}.{c}"))
+    };
     d.set_item("prism_native", env!("CARGO_PKG_VERSION"))?;
-    d.set_item("glslang", env!("PRISM_GLSLANG_VERSION"))?;
-    d.set_item("spirv-tools", env!("PRISM_SPIRV_TOOLS_VERSION"))?;
-    d.set_item("spirv-cross", env!("PRISM_SPIRV_CROSS_VERSION"))?;
+    d.set_item("glslang", format!("{glslang} (glslang-sys {})", env!("PRISM_GLSLANG_VERSION")))?;
+    d.set_item("spirv-tools", format!("{spirv_tools} (spirv-tools-sys {})", env!("PRISM_SPIRV_TOOLS_VERSION")))?;
+    d.set_item("spirv-cross", format!("{spirv_cross} (spirv-cross-sys {})", env!("PRISM_SPIRV_CROSS_VERSION")))?;
     d.set_item("naga", env!("PRISM_NAGA_VERSION"))?;
     d.set_item("pyo3", env!("PRISM_PYO3_VERSION"))?;
     Ok(d)
