@@ -378,3 +378,22 @@ def test_crashed_worker_is_reported_and_build_goes_on():
     assert results["crash-in-glslang"].value.startswith(
         "internal error in glslang while compiling crash-in-glslang.glsl")
     assert "internal error in prism-native" in results["abort-native"].value
+
+
+def test_cross_target_layout_mismatch_names_block_and_member(write, tmp_path):
+    # std140 gives float[4] a 16-byte stride; WGSL's uniform layout cannot: the compile must say so.
+    src = write("arr.glsl", """@vs vs
+in vec3 position;
+void main() { gl_Position = vec4(position, 1.0); }
+@end
+@fs fs
+layout(binding=0) uniform Params { float weights[4]; vec3 tint; float k; } params;
+out vec4 c;
+void main() { c = vec4(params.tint * params.weights[2] * params.k, 1.0); }
+@end
+@program arr vs fs
+""")
+    r = prism("compile", src, "--targets", "wgsl", "-o", tmp_path / "o")
+    _fails(r, src, 6, "uniform block 'Params' member 'tint' is at offset 16 in wgsl but 64 in SPIR-V")
+    assert not (tmp_path / "o").exists()
+    assert prism("compile", src, "--targets", "spirv,glsl330,msl", "-o", tmp_path / "o").returncode == 0

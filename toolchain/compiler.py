@@ -431,7 +431,7 @@ def _check_wgsl_layouts(prog: ProgramSource, t, bundle: ProgramBundle, reflectio
         wgsl = {f[0]: f[1] for f in fields}
         for m in block["members"]:
             if m["name"] in wgsl and wgsl[m["name"]] != m["offset"]:
-                st = next(iter(prog.stages.values()))
+                st = prog.stages[block["stages"][0]] if block.get("stages") else next(iter(prog.stages.values()))
                 f, ln = _declaration_line(st, block["name"])
                 raise error(f, ln, 1, f"uniform block '{block['name']}' member '{m['name']}' is at offset "
                                       f"{wgsl[m['name']]} in {t.name} but {m['offset']} in SPIR-V")
