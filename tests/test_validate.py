@@ -191,3 +191,16 @@ def test_thresholds_come_from_the_target_profiles(tmp_path):
     assert r.returncode == 1
     assert re.search(r"wgpu/wgsl/f0\s+fail", r.stdout) and "golden: max_diff 0 > -1" in r.stdout
     assert re.search(r"lavapipe/spirv/f0\s+pass", r.stdout)
+
+
+@pytest.mark.parametrize("fault,status", [("abort", "crash"), ("hang", "timeout")])
+def test_crashing_or_hanging_renderer_is_reported_and_others_run(artifacts, fault, status, monkeypatch):
+    monkeypatch.setenv("PRISM_FAULT_INJECT", f"osmesa:{fault}")
+    report = validate(str(artifacts), golden_dir=str(GOLDEN), renderers=["osmesa", "lavapipe"], timeout=8)
+    by = {}
+    for c in report.cells:
+        by.setdefault(c.renderer, set()).add(c.status)
+    assert by == {"osmesa": {status}, "lavapipe": {"pass"}}
+    assert not report.passed
+    osm = next(c for c in report.cells if c.renderer == "osmesa")
+    assert osm.reasons and (("SIGABRT" in " ".join(osm.reasons)) if fault == "abort" else True)

@@ -22,6 +22,7 @@ import traceback
 from pathlib import Path
 
 EXTRA_ENV = "PRISM_RENDER_BACKENDS_EXTRA"
+FAULT_ENV = "PRISM_FAULT_INJECT"  # "RENDERER:abort" or "RENDERER:hang"
 
 
 def load_backend(name: str):
@@ -51,6 +52,11 @@ def handle(name: str, request: dict) -> dict:
     returns `{"status": "ok", "results": [...]}` (saves a process start per request)."""
     from toolchain.render.backends import BUILTIN, RendererUnavailable
 
+    fault = os.environ.get(FAULT_ENV, "")
+    if fault in (f"{name}:abort", f"{name}:hang"):  # fault injection, for tests of crash/timeout reporting
+        if fault.endswith("abort"):
+            os.abort()
+        time.sleep(3600)
     if request.get("op") == "batch":
         t0 = time.perf_counter()
         results = [handle(name, r) for r in request.get("requests", [])]
