@@ -42,24 +42,71 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False):
                                  f"internal error while compiling {sources[0]}: {result.value.splitlines()[0]}")))
 
 
+def depfile_escape(p: str) -> str:
+    """Escape a path for a Make-format depfile as GNU Make, Ninja and CMake read it."""
+    p = p.replace("\\", "/") if os.sep == "\\" else p
+    return p.replace(" ", "\\ ").replace("#", "\\#").replace("$", "$$")
+
+
+def depfile_text(target: str, dependencies) -> str:
+    """`TARGET: DEP DEP ...` with one dependency per continued line (what gcc -MD writes)."""
+    lines = [f"{depfile_escape(target)}:"] + [f"  {depfile_escape(d)}" for d in dependencies]
+    return " \\\n".join(lines) + "\n"
+
+
 def write_depfile(path: str, out_dir: str, bundle) -> None:
-    """Make-format depfile: every output file depends on the source and everything it includes."""
+    """Make-format depfile: OUT/manifest.json (the target, spelled as `out_dir` was given, which is
+    how a build.ninja / CMake OUTPUT names it) depends on the source and everything it includes.
+    Dependencies are absolute paths (Ninja, Make and CMake's DEPFILE all accept them whatever the
+    working directory of the build tool)."""
     from .atomic import write_file_atomic
 
-    def esc(p: str) -> str:
-        return p.replace("\\", "\\\\").replace(" ", "\\ ").replace("#", "\\#").replace("$", "$$")
+    target = os.path.join(out_dir, "manifest.json")
+    deps = [os.path.abspath(d) for d in bundle.dependencies]
+    write_file_atomic(path, depfile_text(target, deps))
 
-    outs = [os.path.join(out_dir, "manifest.json")]
-    deps = [os.path.relpath(d) if not os.path.isabs(bundle.source) else d for d in bundle.dependencies]
-    write_file_atomic(path, f"{' '.join(esc(o) for o in outs)}: {' '.join(esc(d) for d in deps)}\n")
+
+def output_files(bundle, codegen=None) -> dict[str, bytes]:
+    """Every file of the artifact directory: the bundle's files plus generated uniform structs."""
+    files = bundle.files()
+    if codegen:
+        files.update(codegen_files(bundle, codegen))
+    return files
+
+
+def codegen_files(bundle, kinds) -> dict[str, bytes]:
+    from .codegen import CodegenError, generate
+
+    unit = bundle.unit
+    try:
+        return generate(bundle.reflection(), kinds, ctypes=getattr(unit, "ctypes", None) or {},
+                        headers=getattr(unit, "headers", None) or [])
+    except (CodegenError, ValueError) as exc:
+        raise PrismError(Diagnostic(bundle.source, 0, 0, f"codegen: {exc}")) from None
+
+
+def write_files(out_dir: str, files: dict[str, bytes]) -> None:
+    """Write an artifact directory atomically (a temporary sibling, then rename)."""
+    from .atomic import atomic_dir
+
+    with atomic_dir(out_dir) as tmp:
+        for rel, data in files.items():
+            path = tmp / rel
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_bytes(data)
 
 
 def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | None = None,
-                   isolate: bool = False) -> str:
-    """Compile and write atomically; returns a one-line summary."""
+                   isolate: bool = False, codegen=None) -> str:
+    """Compile and write atomically; returns a one-line summary. `codegen`: kinds of uniform-struct
+    code to add ("python" -> OUT/MODULE_uniforms.py, "c" -> OUT/MODULE_uniforms.h)."""
     bundle = compile_bundle(sources, options, isolate=isolate)
+    files = codegen_files(bundle, codegen) if codegen else None
     try:
-        bundle.write(out_dir)
+        if files:
+            write_files(out_dir, {**bundle.files(), **files})
+        else:
+            bundle.write(out_dir)
         if depfile:
             write_depfile(depfile, out_dir, bundle)
     except OSError as exc:

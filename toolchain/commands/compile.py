@@ -26,6 +26,9 @@ def register(sub) -> None:
     p.add_argument("--msl-version", default="2.1")
     p.add_argument("--msl-ios", action="store_true", help="MSL for iOS instead of macOS")
     p.add_argument("--depfile", help="write a Make-format depfile (for Make, Ninja, CMake DEPFILE)")
+    p.add_argument("--codegen", metavar="KINDS",
+                   help="uniform-struct code from reflection: python (OUT/MODULE_uniforms.py: numpy dtype + "
+                        "ctypes.Structure), c (OUT/MODULE_uniforms.h with static asserts); comma-separated")
     p.add_argument("-q", "--quiet", action="store_true")
     p.set_defaults(run=run)
 
@@ -50,7 +53,8 @@ def run(args: argparse.Namespace) -> int:
         msl_version=args.msl_version, msl_ios=args.msl_ios)
     sources = args.sources
     out = args.output or str(Path("build") / Path(sources[0]).stem)
-    summary = compile_to_dir(sources, out, options, depfile=args.depfile, isolate=True)
+    summary = compile_to_dir(sources, out, options, depfile=args.depfile, isolate=True,
+                             codegen=[k.strip() for k in args.codegen.split(",") if k.strip()] if args.codegen else None)
     if not args.quiet:
         print(summary, file=sys.stderr)
     return 0

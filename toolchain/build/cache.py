@@ -1,0 +1,179 @@
+"""The content-addressed build cache (`.prism-cache/` beside the pyproject by default).
+
+    objects/KK/KEY.pack     one compiled output set: every file of an output directory
+    deps/KK/IKEY.json       for an input key, the files the last compile read (source + @includes)
+    state.json              per output directory: keys, dependencies and the stat of each file written
+                            (the warm path: nothing is read but this, the sources and includes)
+    tools.json              tool_versions() per toolchain stamp (so a no-op build never loads the native core)
+    lock                    flock'ed while state.json is merged
+
+Keys:
+- input key  = sha256(format, tool_versions() incl. glslang/SPIRV-Tools/SPIRV-Cross/naga, the toolchain
+               stamp, the source paths, the options, the defines incl. the variant's)
+- content key = sha256(input key, every dependency's path and sha256 of its text)
+A pack is looked up by content key. Every write is a temporary file + rename, so two builds on one cache
+never see half a file; the state is merged under the lock so neither loses the other's entries. The
+state is only a hint: an entry is trusted only while every output file still has the recorded stat."""
+from __future__ import annotations
+
+import fcntl
+import hashlib
+import json
+import os
+from contextlib import contextmanager
+from pathlib import Path
+
+from .fsutil import remove_stale_tmp, sha256_file, write_file_atomic
+
+FORMAT = "prism-build-cache/1"
+_PACK_MAGIC = b"PRISMPACK1\n"
+_TOOLCHAIN = Path(__file__).resolve().parent.parent
+
+
+def _h(obj) -> str:
+    return hashlib.sha256(json.dumps(obj, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+def toolchain_stamp() -> str:
+    """A cheap identity of the installed toolchain: stat of its Python files, target profiles and the
+    native library (any edit, reinstall or rebuild changes it)."""
+    items = []
+    roots = [_TOOLCHAIN, _TOOLCHAIN.parent / "targets"]
+    for root in roots:
+        if not root.is_dir():
+            continue
+        for dirpath, dirs, names in os.walk(root):
+            dirs[:] = sorted(d for d in dirs if d != "__pycache__")
+            for n in sorted(names):
+                if n.endswith((".py", ".toml", ".so", ".json", ".pyd", ".dylib")):
+                    try:
+                        st = os.stat(os.path.join(dirpath, n))
+                    except OSError:
+                        continue
+                    items.append((os.path.join(dirpath, n), st.st_size, st.st_mtime_ns))
+    return _h(items)
+
+
+class Cache:
+    def __init__(self, root: Path):
+        self.root = Path(root)
+
+    # ---- tool versions without the native core ------------------------------------------------
+    def tool_versions(self, stamp: str) -> dict:
+        path = self.root / "tools.json"
+        try:
+            known = json.loads(path.read_text())
+            if known.get("stamp") == stamp:
+                return known["versions"]
+        except (OSError, ValueError, KeyError):
+            pass
+        from ..compiler import tool_versions  # loads the native core: only after a toolchain change
+
+        versions = tool_versions()
+        write_file_atomic(path, json.dumps({"stamp": stamp, "versions": versions}).encode())
+        return versions
+
+    # ---- keys ---------------------------------------------------------------------------------
+    @staticmethod
+    def input_key(**parts) -> str:
+        return _h({"format": FORMAT, **parts})
+
+    @staticmethod
+    def content_key(input_key: str, dep_hashes: list[tuple[str, str | None]]) -> str:
+        return _h([input_key, dep_hashes])
+
+    # ---- dependency records -------------------------------------------------------------------
+    def _deps_path(self, ik: str) -> Path:
+        return self.root / "deps" / ik[:2] / f"{ik}.json"
+
+    def read_deps(self, ik: str) -> list[str] | None:
+        try:
+            return json.loads(self._deps_path(ik).read_text())["deps"]
+        except (OSError, ValueError, KeyError):
+            return None
+
+    def write_deps(self, ik: str, deps: list[str]) -> None:
+        write_file_atomic(self._deps_path(ik), json.dumps({"deps": deps}).encode())
+
+    # ---- packs ----------------------------------------------------------------------------------
+    def _pack_path(self, ck: str) -> Path:
+        return self.root / "objects" / ck[:2] / f"{ck}.pack"
+
+    def has(self, ck: str) -> bool:
+        return self._pack_path(ck).is_file()
+
+    def get(self, ck: str) -> dict | None:
+        """{"files": {rel: bytes}, "meta": {...}} or None (missing or damaged)."""
+        try:
+            data = self._pack_path(ck).read_bytes()
+        except OSError:
+            return None
+        if not data.startswith(_PACK_MAGIC):
+            return None
+        nl = data.index(b"\n", len(_PACK_MAGIC))
+        try:
+            header = json.loads(data[len(_PACK_MAGIC):nl])
+        except ValueError:
+            return None
+        pos = nl + 1
+        files = {}
+        for rel, size in header["files"]:
+            files[rel] = data[pos:pos + size]
+            pos += size
+        if pos != len(data):
+            return None
+        return {"files": files, "meta": header.get("meta", {})}
+
+    def put(self, ck: str, files: dict[str, bytes], meta: dict) -> None:
+        header = json.dumps({"files": [[rel, len(b)] for rel, b in files.items()], "meta": meta}).encode()
+        write_file_atomic(self._pack_path(ck), b"".join([_PACK_MAGIC, header, b"\n", *files.values()]))
+
+    # ---- state ------------------------------------------------------------------------------------
+    def read_state(self) -> dict:
+        try:
+            st = json.loads((self.root / "state.json").read_text())
+            return st if st.get("format") == FORMAT else {"format": FORMAT, "outputs": {}}
+        except (OSError, ValueError):
+            return {"format": FORMAT, "outputs": {}}
+
+    @contextmanager
+    def locked(self):
+        self.root.mkdir(parents=True, exist_ok=True)
+        with open(self.root / "lock", "a+b") as f:
+            fcntl.flock(f, fcntl.LOCK_EX)
+            try:
+                yield
+            finally:
+                fcntl.flock(f, fcntl.LOCK_UN)
+
+    def merge_state(self, updates: dict[str, dict | None]) -> None:
+        """Apply {output dir: entry or None (forget)} to state.json under the lock."""
+        if not updates:
+            return
+        with self.locked():
+            st = self.read_state()
+            for k, v in updates.items():
+                if v is None:
+                    st["outputs"].pop(k, None)
+                else:
+                    st["outputs"][k] = v
+            write_file_atomic(self.root / "state.json", json.dumps(st, separators=(",", ":")).encode())
+
+    def tidy(self) -> None:
+        for sub in ("", "objects", "deps"):
+            d = self.root / sub
+            remove_stale_tmp(d)
+            if sub and d.is_dir():
+                for kk in os.listdir(d):
+                    remove_stale_tmp(d / kk)
+
+
+def hash_deps(deps: list[str], root: Path, memo: dict) -> list[tuple[str, str | None]]:
+    """[(dep as recorded, sha256 of its text or None when missing)]; `memo` caches per run."""
+    out = []
+    for d in deps:
+        h = memo.get(d, "")
+        if h == "":
+            h = memo[d] = sha256_file(d if os.path.isabs(d) else root / d)
+        out.append((d, h))
+    return out

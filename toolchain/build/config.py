@@ -1,0 +1,184 @@
+"""`[tool.prism]` of a project's pyproject.toml -> a `BuildConfig` (stdlib only: this is on the warm path).
+
+```toml
+[tool.prism]
+sources = ["shaders/**/*.glsl"]          # globs, relative to the pyproject's directory
+targets = ["spirv", "wgsl"]              # default: Prism's default targets
+out = "src/mygame/shaders"               # default: "build/shaders"
+defines = { QUALITY = "2" }
+variants = { SHADOWS = ["0", "1"] }      # cartesian product, one output set per permutation
+include_dirs = ["shaders/include"]
+optimize = "O0"                          # O0 | O | Os
+codegen = ["python", "c"]                # MODULE_uniforms.py / .h in each output directory
+cache = ".prism-cache"                   # default: .prism-cache beside the pyproject
+spirv_version = "1.3"; vulkan_version = "1.1"; msl_version = "2.1"; msl_ios = false
+```
+"""
+from __future__ import annotations
+
+import glob
+import os
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import Diagnostic, PrismError
+
+STAGE_SUFFIXES = (".vert", ".frag", ".comp", ".geom")
+KNOWN = {"sources", "targets", "out", "defines", "variants", "include_dirs", "optimize", "codegen", "cache",
+         "spirv_version", "vulkan_version", "msl_version", "msl_ios", "jobs"}
+
+
+@dataclass
+class Source:
+    """One compile unit: a file, or a .vert/.frag(/…) set with one stem."""
+
+    paths: list[str]  # relative to the project root, posix
+    name: str  # output sub-path: relative to the glob's base, without suffix
+
+
+@dataclass
+class BuildConfig:
+    root: Path
+    pyproject: Path
+    sources: list[Source]
+    targets: list[str] | None
+    out: Path
+    cache: Path
+    defines: dict[str, str] = field(default_factory=dict)
+    variants: dict[str, list[str]] = field(default_factory=dict)
+    include_dirs: list[str] = field(default_factory=list)
+    optimize: str = "O0"
+    codegen: list[str] = field(default_factory=list)
+    spirv_version: str = "1.3"
+    vulkan_version: str = "1.1"
+    msl_version: str = "2.1"
+    msl_ios: bool = False
+    jobs: int | None = None
+
+    def options_dict(self) -> dict:
+        """What goes into every cache key besides the variant (CompileOptions.as_dict() minus defines)."""
+        return {"targets": self.targets, "optimize": self.optimize, "include_dirs": list(self.include_dirs),
+                "spirv_version": self.spirv_version, "vulkan_version": self.vulkan_version,
+                "msl_version": self.msl_version, "msl_ios": self.msl_ios, "codegen": list(self.codegen)}
+
+
+def _err(path: Path, msg: str) -> PrismError:
+    return PrismError(Diagnostic(str(path), 0, 0, msg))
+
+
+def find_pyproject(start: str | os.PathLike | None = None) -> Path:
+    """The nearest pyproject.toml with a [tool.prism] table, from `start` (a file or directory) upwards."""
+    p = Path(start or os.getcwd()).resolve()
+    if p.is_file():
+        return p
+    for d in [p, *p.parents]:
+        cand = d / "pyproject.toml"
+        if cand.is_file():
+            try:
+                if "prism" in tomllib.loads(cand.read_text(encoding="utf-8")).get("tool", {}):
+                    return cand
+            except (OSError, tomllib.TOMLDecodeError):
+                pass
+    raise _err(p / "pyproject.toml", "no pyproject.toml with a [tool.prism] table here or above")
+
+
+def _glob_base(pattern: str) -> str:
+    parts = []
+    for part in Path(pattern).parts:
+        if glob.has_magic(part):
+            break
+        parts.append(part)
+    if parts and len(parts) == len(Path(pattern).parts):
+        parts = parts[:-1]  # a plain file: its directory
+    return os.path.join(*parts) if parts else ""
+
+
+def _str_map(table, path: Path, what: str) -> dict[str, str]:
+    if not isinstance(table, dict):
+        raise _err(path, f"[tool.prism] {what} must be a table of NAME = VALUE")
+    return {str(k): str(v).lower() if isinstance(v, bool) else str(v) for k, v in table.items()}
+
+
+def load(pyproject: str | os.PathLike | None = None, *, table: dict | None = None) -> BuildConfig:
+    """Read the config (`table` overrides what pyproject.toml's [tool.prism] says)."""
+    path = find_pyproject(pyproject) if table is None else Path(pyproject or "pyproject.toml").resolve()
+    if table is None:
+        try:
+            doc = tomllib.loads(path.read_text(encoding="utf-8"))
+        except tomllib.TOMLDecodeError as exc:
+            raise _err(path, f"invalid TOML: {exc}") from None
+        table = doc.get("tool", {}).get("prism")
+        if not isinstance(table, dict):
+            raise _err(path, "no [tool.prism] table")
+    root = path.parent
+    unknown = sorted(set(table) - KNOWN)
+    if unknown:
+        raise _err(path, f"[tool.prism]: unknown key '{unknown[0]}' (known: {', '.join(sorted(KNOWN))})")
+    patterns = table.get("sources")
+    if isinstance(patterns, str):
+        patterns = [patterns]
+    if not patterns or not all(isinstance(p, str) for p in patterns):
+        raise _err(path, "[tool.prism] sources must be a list of globs, e.g. [\"shaders/**/*.glsl\"]")
+    variants = table.get("variants", {}) or {}
+    if not isinstance(variants, dict):
+        raise _err(path, "[tool.prism] variants must be a table of NAME = [VALUES]")
+    var = {}
+    for k, vals in variants.items():
+        if not isinstance(vals, list) or not vals:
+            raise _err(path, f"[tool.prism] variants.{k} must be a non-empty list of values")
+        var[str(k)] = [str(v).lower() if isinstance(v, bool) else str(v) for v in vals]
+    codegen = table.get("codegen", []) or []
+    if isinstance(codegen, str):
+        codegen = [c.strip() for c in codegen.split(",") if c.strip()]
+    for c in codegen:
+        if c not in ("python", "c"):
+            raise _err(path, f"[tool.prism] codegen: unknown kind '{c}' (expected python, c)")
+    targets = table.get("targets")
+    if isinstance(targets, str):
+        targets = [t.strip() for t in targets.split(",") if t.strip()]
+    optimize = str(table.get("optimize", "O0"))
+    if optimize not in ("O0", "O", "Os"):
+        raise _err(path, f"[tool.prism] optimize must be O0, O or Os (got '{optimize}')")
+    cfg = BuildConfig(
+        root=root, pyproject=path, sources=expand_sources(root, patterns, path),
+        targets=list(targets) if targets else None,
+        out=root / str(table.get("out", "build/shaders")), cache=root / str(table.get("cache", ".prism-cache")),
+        defines=_str_map(table.get("defines", {}) or {}, path, "defines"), variants=var,
+        include_dirs=[str(d) for d in table.get("include_dirs", []) or []], optimize=optimize,
+        codegen=list(codegen), spirv_version=str(table.get("spirv_version", "1.3")),
+        vulkan_version=str(table.get("vulkan_version", "1.1")), msl_version=str(table.get("msl_version", "2.1")),
+        msl_ios=bool(table.get("msl_ios", False)), jobs=table.get("jobs"))
+    return cfg
+
+
+def expand_sources(root: Path, patterns: list[str], path: Path) -> list[Source]:
+    """Glob each pattern under `root`; stage files sharing a stem form one source."""
+    found: dict[str, tuple[str, str]] = {}  # relpath -> (glob base)
+    for pat in patterns:
+        base = _glob_base(pat)
+        for hit in sorted(glob.glob(os.path.join(glob.escape(str(root)), pat), recursive=True)):
+            if os.path.isfile(hit):
+                rel = Path(hit).relative_to(root).as_posix()
+                found.setdefault(rel, (base,))
+    groups: dict[str, list[str]] = {}
+    names: dict[str, str] = {}
+    for rel, (base,) in found.items():
+        stem_rel = os.path.relpath(rel, base) if base else rel
+        name = str(Path(stem_rel).with_suffix("").as_posix())
+        key = str(Path(rel).with_suffix("")) if Path(rel).suffix in STAGE_SUFFIXES else rel
+        groups.setdefault(key, []).append(rel)
+        names[key] = name
+    out = []
+    seen: dict[str, str] = {}
+    for key in sorted(groups):
+        name = names[key]
+        if name in seen:
+            raise _err(path, f"[tool.prism] sources {seen[name]} and {groups[key][0]} would share the output "
+                             f"directory '{name}'")
+        seen[name] = groups[key][0]
+        out.append(Source(paths=sorted(groups[key], key=lambda p: STAGE_SUFFIXES.index(Path(p).suffix)
+                                       if Path(p).suffix in STAGE_SUFFIXES else -1), name=name))
+    if not out:
+        raise _err(path, f"[tool.prism] sources: no file matches {', '.join(patterns)}")
+    return out
