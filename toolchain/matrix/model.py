@@ -1,0 +1,106 @@
+"""The matrix's unit: one cell = shader × program × target × renderer × frame."""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field, fields
+
+SCHEMA = "prism-matrix/1"
+STATUSES = ("pass", "fail", "expected-fail", "unsupported", "crash", "timeout")
+FAILING = ("fail", "crash", "timeout")
+NO_RENDERER = "none"  # the renderer of a target nothing here can draw (msl)
+
+
+@dataclass
+class MatrixCell:
+    shader: str                       # the source's file name, relative to the shaders directory
+    program: str
+    target: str
+    renderer: str                     # NO_RENDERER for targets without a renderer
+    frame: int
+    time: float = 0.0                 # the scene timer value of this frame
+    source: str = ""                  # the source path as found
+    # What the stages said. render_status: ok | unsupported | fail (compile) | crash | timeout.
+    render_status: str = "ok"
+    golden_status: str | None = None  # pass | fail | None (no golden)
+    cross_status: str | None = None   # pass | fail | reference | None (no other cell to compare)
+    raw_status: str = "pass"          # pass | fail | unsupported | crash | timeout (before expectations)
+    status: str = "pass"              # raw_status, or expected-fail for a listed failure
+    expected: bool = False            # listed in the expectations
+    expectation: str | None = None    # the listed reason
+    unexpected: str | None = None     # "fail" | "pass" | None
+    diagnostics: list[str] = field(default_factory=list)
+    reasons: dict = field(default_factory=lambda: {"compile": [], "render": [], "golden": [], "cross": []})
+    compile_ms: float = 0.0
+    init_ms: float = 0.0
+    pipeline_ms: float = 0.0
+    frame_ms: float = 0.0
+    render_wall_ms: float = 0.0
+    golden_metrics: dict | None = None
+    cross_metrics: dict | None = None
+    cross_reference: str | None = None  # key of the consensus cell
+    image: str | None = None          # relative to the report directory
+    golden: str | None = None
+    heatmap: str | None = None        # golden heatmap if that tier failed, else the cross one
+    golden_heatmap: str | None = None
+    cross_heatmap: str | None = None
+    device: str = ""
+    driver: str = ""
+
+    @property
+    def key(self) -> str:
+        return f"{self.shader}/{self.program}/{self.target}/{self.renderer}/f{self.frame}"
+
+    @property
+    def column(self) -> str:
+        """target/renderer, the column of the grid."""
+        return f"{self.target}/{self.renderer}"
+
+    def derive(self) -> None:
+        """raw_status and diagnostics from the stages (status itself is set by the expectations)."""
+        if self.render_status != "ok":
+            self.raw_status = self.render_status
+        elif self.golden_status == "fail" or self.cross_status == "fail":
+            self.raw_status = "fail"
+        else:
+            self.raw_status = "pass"
+        self.status = self.raw_status
+        self.diagnostics = [*self.reasons["compile"], *self.reasons["render"],
+                            *(f"golden: {r}" for r in self.reasons["golden"]), *self.reasons["cross"]]
+        self.heatmap = self.golden_heatmap if self.golden_status == "fail" else self.cross_heatmap
+
+    def worst_flip(self) -> float | None:
+        vals = [m.get("flip_mean") for m in (self.golden_metrics, self.cross_metrics) if m]
+        vals = [v for v in vals if v is not None]
+        return max(vals) if vals else None
+
+    def render_ms(self) -> float:
+        return self.init_ms + self.pipeline_ms + self.frame_ms
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["key"] = self.key
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "MatrixCell":
+        names = {f.name for f in fields(cls)}
+        return cls(**{k: v for k, v in d.items() if k in names})
+
+
+def sort_key(cell: MatrixCell):
+    """Canonical order: shader, program, frame, renderer (validate's order), target."""
+    from ..validate import RENDERERS
+
+    r = RENDERERS.index(cell.renderer) if cell.renderer in RENDERERS else len(RENDERERS)
+    order = _renderer_targets(cell.renderer)
+    t = order.index(cell.target) if cell.target in order else len(order)
+    return (cell.shader, cell.program, cell.frame, r, t, cell.target)
+
+
+_RT: dict = {}
+
+
+def _renderer_targets(renderer: str) -> tuple:
+    if renderer not in _RT:
+        from ..validate import RENDERERS, renderer_targets
+        _RT[renderer] = renderer_targets(renderer) if renderer in RENDERERS else ()
+    return _RT[renderer]

@@ -1,0 +1,354 @@
+"""Plan, compile, render and judge the matrix.
+
+Cells are planned in units of shader × target × renderer (a unit's frames share one draw request);
+`--shard i/n` takes every n-th unit of the sorted unit list, starting at the i-th, so the shards of
+one n are disjoint and together are the whole matrix. Each source compiles once with all the
+targets it needs (a failing compile is retried per target to find the failing ones); each renderer
+draws each shader in its own worker process, so a driver crash or hang costs only those cells.
+"""
+from __future__ import annotations
+
+import json
+import shutil
+import time
+from concurrent.futures import ThreadPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import Diagnostic, PrismError
+from .judge import Comparer, cross_tier, golden_tier
+from .model import NO_RENDERER, SCHEMA, MatrixCell, sort_key
+from .progress import Progress
+
+SOURCE_SUFFIXES = (".glsl", ".wgsl")
+
+
+@dataclass
+class Options:
+    targets: list[str] | None = None      # None: the default targets
+    renderers: list[str] | None = None    # None: every renderer
+    frames: list[float] | None = None     # None: each scene's
+    jobs: int = 2
+    shard: tuple[int, int] | None = None  # (i, n), 1-based
+    timeout: float = 120.0                # seconds per draw request
+
+
+@dataclass
+class Shader:
+    name: str                  # file name (unique within the run)
+    path: Path
+    scene: Path | None
+    program: str | None = None
+    frames: list[float] = field(default_factory=list)
+    scene_error: str | None = None
+
+
+@dataclass
+class Plan:
+    shaders: dict[str, Shader]
+    units: list[tuple[str, str, str]]  # (shader, target, renderer)
+    targets: list[str]
+    renderers: list[str]
+
+
+# --------------------------------------------------------------------------- planning
+def parse_shard(text: str | None) -> tuple[int, int] | None:
+    if not text:
+        return None
+    try:
+        i, n = (int(x) for x in text.split("/"))
+    except ValueError:
+        i = n = 0
+    if not (n >= 1 and 1 <= i <= n):
+        raise PrismError(Diagnostic("<command line>", 0, 0, f"--shard wants I/N with 1 <= I <= N, got '{text}'"))
+    return i, n
+
+
+def discover(paths: list[str]) -> list[Shader]:
+    """Shader sources: the files given, and the *.glsl / *.wgsl directly in the directories given.
+    Each one's scene is SOURCE with .scene.toml (a source without one is compiled, not rendered)."""
+    found: list[Path] = []
+    for p in map(Path, paths):
+        if p.is_dir():
+            found += sorted(f for f in p.iterdir() if f.is_file() and f.suffix in SOURCE_SUFFIXES)
+        elif p.is_file():
+            found.append(p)
+        else:
+            raise PrismError(Diagnostic(str(p), 0, 0, "no such file or directory"))
+    if not found:
+        raise PrismError(Diagnostic(str(paths[0]) if paths else "<command line>", 0, 0,
+                                    f"no shader sources ({', '.join(SOURCE_SUFFIXES)}) found"))
+    names = [f.name for f in found]
+    out = []
+    for f in found:
+        name = f.name if names.count(f.name) == 1 else f.as_posix()
+        scene = f.with_suffix(".scene.toml")
+        out.append(Shader(name, f, scene if scene.exists() else None))
+    return out
+
+
+def plan(paths: list[str], opts: Options) -> Plan:
+    from .. import targets as targets_mod
+    from ..render.scene import load_scene
+    from ..validate import RENDERERS, renderer_targets
+
+    targets = [t.name for t in targets_mod.resolve(opts.targets)]
+    renderers = list(opts.renderers or RENDERERS)
+    bad = [r for r in renderers if r not in RENDERERS]
+    if bad:
+        raise PrismError(Diagnostic("<command line>", 0, 0, f"unknown renderer '{bad[0]}' "
+                                                            f"(known: {', '.join(RENDERERS)})"))
+    consumers = {t: [r for r in RENDERERS if t in renderer_targets(r)] for t in targets}
+    shaders = {}
+    for s in discover(paths):
+        shaders[s.name] = s
+        if s.scene is None:
+            s.scene_error = "compiled; no scene file (SOURCE.scene.toml) to render"
+            continue
+        try:
+            sc = load_scene(str(s.scene))
+            s.program = sc.program
+            s.frames = list(opts.frames) if opts.frames is not None else list(sc.frames)
+        except PrismError as exc:
+            s.scene_error = str(exc)
+    units = []
+    for name in sorted(shaders):
+        for t in targets:
+            if not consumers[t]:
+                units.append((name, t, NO_RENDERER))
+            for r in consumers[t]:
+                if r in renderers:
+                    units.append((name, t, r))
+    if opts.shard:
+        i, n = opts.shard
+        units = units[i - 1::n]
+    return Plan(shaders, units, targets, renderers)
+
+
+# --------------------------------------------------------------------------- compile
+def _compile_job(source: str, out_dir: str, targets: list[str]) -> dict:
+    """In a pool worker: compile and write; returns the manifest and the time."""
+    from ..build_one import compile_to_dir
+    from ..compiler import CompileOptions
+
+    t0 = time.perf_counter()
+    compile_to_dir([source], out_dir, CompileOptions(targets=targets))
+    ms = (time.perf_counter() - t0) * 1000
+    return {"ms": ms, "manifest": json.loads((Path(out_dir) / "manifest.json").read_text())}
+
+
+def _outcome(result) -> tuple[str, list[str]]:
+    """A failed JobResult -> (render_status, diagnostics)."""
+    if result.status == "error":
+        diags = [d.format() for d in result.value.diagnostics]
+        unsupported = any("not support" in d or "unsupported" in d for d in diags)
+        return ("unsupported" if unsupported else "fail"), diags
+    return "crash", [str(result.value).strip().splitlines()[0] if result.value else result.status]
+
+
+def compile_all(pl: Plan, out_dir: Path, jobs: int, progress: Progress) -> dict:
+    """{shader: {target: {"status": ok|fail|crash|unsupported, "artifacts", "manifest", "ms", "diagnostics"}}}"""
+    from ..pool import run_jobs
+
+    need: dict[str, list[str]] = {}
+    for s, t, _r in pl.units:
+        need.setdefault(s, [])
+        if t not in need[s]:
+            need[s].append(t)
+    art_root = out_dir / "artifacts"
+    out: dict[str, dict] = {s: {} for s in need}
+    jobs_list = [(s, (str(pl.shaders[s].path), str(art_root / s), need[s])) for s in need]
+    retry = []
+    for res in run_jobs(_compile_job, jobs_list, workers=jobs, describe=str):
+        s = res.key
+        if res.status == "ok":
+            for t in need[s]:
+                out[s][t] = {"status": "ok", "artifacts": str(art_root / s), "manifest": res.value["manifest"],
+                             "ms": res.value["ms"], "diagnostics": []}
+            progress.advance(f"compiled {s}")
+        else:
+            retry.append(s)
+            progress.line(f"prism matrix: {s}: the compile for all targets failed; compiling per target")
+    if retry:
+        per = [((s, t), (str(pl.shaders[s].path), str(art_root / s / t), [t])) for s in retry for t in need[s]]
+        for res in run_jobs(_compile_job, per, workers=jobs, describe=lambda k: k[0]):
+            s, t = res.key
+            if res.status == "ok":
+                out[s][t] = {"status": "ok", "artifacts": str(art_root / s / t), "manifest": res.value["manifest"],
+                             "ms": res.value["ms"], "diagnostics": []}
+            else:
+                st, diags = _outcome(res)
+                out[s][t] = {"status": st, "artifacts": None, "manifest": None, "ms": 0.0, "diagnostics": diags}
+        for s in retry:
+            progress.advance(f"compiled {s} per target")
+    return out
+
+
+# --------------------------------------------------------------------------- render
+def _render_task(renderer: str, shader: Shader, targets: list[str], compiled: dict, images_dir: Path,
+                 timeout: float) -> list[tuple[str, dict]]:
+    from ..render.runner import run_renderer
+
+    reqs = [{"op": "draw", "artifacts": compiled[t]["artifacts"], "program": shader.program, "target": t,
+             "scene": str(shader.scene), "frames": shader.frames, "out_dir": str(images_dir)} for t in targets]
+    res = run_renderer(renderer, {"op": "batch", "requests": reqs}, timeout=timeout * len(reqs))
+    per = res.get("results") if res.get("status") == "ok" else [res] * len(reqs)
+    return list(zip(targets, per))
+
+
+def _failure(res: dict) -> tuple[str, list[str]]:
+    status = res.get("status", "error")
+    msg = (res.get("message") or status).strip()
+    lines = [msg]
+    if status in ("crash", "timeout") and res.get("stderr_tail"):
+        tail = [ln for ln in res["stderr_tail"].strip().splitlines() if ln.strip()][-6:]
+        lines += [f"stderr: {ln}" for ln in tail]
+    if status == "unavailable":
+        return "unsupported", [f"renderer unavailable: {msg}"]
+    if status == "error":
+        return ("fail" if msg.startswith("PrismError") else "crash"), lines
+    return (status if status in ("crash", "timeout") else "crash"), lines
+
+
+def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progress | None = None,
+        expectations=None) -> dict:
+    """Run the matrix into `out_dir`; returns the report dict (also written as matrix.json etc.
+    by `toolchain.matrix.outputs.write_all`, which the caller invokes)."""
+    from ..validate import default_golden_dir
+
+    progress = progress or Progress(enabled=False)
+    t_start = time.perf_counter()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    for sub in ("images", "artifacts"):
+        if (out / sub).is_dir():
+            shutil.rmtree(out / sub)
+    pl = plan(paths, opts)
+    renderable = [u for u in pl.units if u[2] != NO_RENDERER and pl.shaders[u[0]].scene_error is None]
+    tasks: dict[tuple[str, str], list[str]] = {}
+    for s, t, r in renderable:
+        tasks.setdefault((r, s), []).append(t)
+    n_shaders = len({u[0] for u in pl.units})
+    progress.start(n_shaders + len(tasks), f"{len(pl.units)} units, {n_shaders} shaders")
+    compiled = compile_all(pl, out, max(1, opts.jobs), progress)
+
+    cells: list[MatrixCell] = []
+    devices: dict[str, dict] = {}
+
+    def cell(s: str, t: str, r: str, i: int) -> MatrixCell:
+        sh = pl.shaders[s]
+        c = compiled[s][t]
+        return MatrixCell(shader=s, program=sh.program or _first_program(c) or Path(s).stem.split(".")[0], target=t, renderer=r, frame=i,
+                          time=sh.frames[i] if i < len(sh.frames) else 0.0, source=str(sh.path),
+                          compile_ms=round(c["ms"], 3))
+
+    # Cells that are not drawn: compile failures, no renderer, no scene.
+    for s, t, r in pl.units:
+        sh, c = pl.shaders[s], compiled[s][t]
+        n_frames = len(sh.frames) if (r != NO_RENDERER and c["status"] == "ok" and sh.scene_error is None) else 0
+        if c["status"] != "ok":
+            for i in range(max(1, len(sh.frames)) if r != NO_RENDERER else 1):
+                x = cell(s, t, r, i)
+                x.render_status, x.reasons["compile"] = c["status"], list(c["diagnostics"])
+                cells.append(x)
+        elif r == NO_RENDERER:
+            x = cell(s, t, r, 0)
+            x.render_status = "unsupported"
+            x.reasons["render"] = ["compiled; no renderer here"]
+            cells.append(x)
+        elif sh.scene_error is not None:
+            x = cell(s, t, r, 0)
+            x.render_status = "unsupported" if sh.scene is None else "fail"
+            x.reasons["render"] = [sh.scene_error]
+            cells.append(x)
+        elif n_frames == 0:
+            x = cell(s, t, r, 0)
+            x.render_status, x.reasons["render"] = "fail", ["the scene has no frames"]
+            cells.append(x)
+
+    todo = {k: [t for t in ts if compiled[k[1]][t]["status"] == "ok"] for k, ts in tasks.items()}
+    todo = {k: ts for k, ts in todo.items() if ts and pl.shaders[k[1]].frames}
+    compare = Comparer()
+    # The slowest renderer first, so the other worker fills in meanwhile.
+    order = sorted(todo, key=lambda k: (k[0] != "wgpu", k[1], k[0]))
+    with ThreadPoolExecutor(max(1, opts.jobs)) as ex:
+        futures = {}
+        for r, s in order:
+            sh = pl.shaders[s]
+            images_dir = out / "images" / s / sh.program
+            images_dir.mkdir(parents=True, exist_ok=True)
+            futures[ex.submit(_render_task, r, sh, todo[(r, s)], compiled[s], images_dir, opts.timeout)] = (r, s)
+        for fut in as_completed(futures):
+            r, s = futures[fut]
+            sh = pl.shaders[s]
+            try:
+                results = fut.result()
+            except Exception as exc:  # noqa: BLE001 — a harness bug must not lose the other cells
+                results = [(t, {"status": "crash", "message": f"{type(exc).__name__}: {exc}"}) for t in todo[(r, s)]]
+            n_ok = 0
+            for t, res in results:
+                timings = res.get("timings", {})
+                frames_ms = timings.get("frames_ms") or []
+                if res.get("status") == "ok":
+                    devices.setdefault(r, {"device": res.get("device", ""), "driver": res.get("driver", "")})
+                    n_ok += 1
+                for i in range(len(sh.frames)):
+                    x = cell(s, t, r, i)
+                    x.device, x.driver = res.get("device", ""), res.get("driver", "")
+                    x.init_ms = float(timings.get("init_ms", 0.0))
+                    x.pipeline_ms = float(timings.get("pipeline_ms", 0.0))
+                    x.frame_ms = float(frames_ms[i]) if i < len(frames_ms) else 0.0
+                    x.render_wall_ms = float(res.get("worker_ms", 0.0))
+                    if res.get("status") != "ok":
+                        x.render_status, x.reasons["render"] = _failure(res)
+                    else:
+                        x.image = Path(res["images"][i]).resolve().relative_to(out.resolve()).as_posix()
+                        manifest = compiled[s][t]["manifest"]
+                        golden_tier(x, default_golden_dir(manifest, sh.program) / Path(x.image).name, out, compare)
+                    cells.append(x)
+            progress.advance(f"{s} on {r}: {n_ok}/{len(results)} targets drawn")
+    progress.stop()
+    report = {"schema": SCHEMA, "generated": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+              "tool_versions": _tool_versions(), "renderers": devices,
+              "targets": pl.targets, "renderers_run": pl.renderers,
+              "shards": [f"{opts.shard[0]}/{opts.shard[1]}"] if opts.shard else [],
+              "frames": opts.frames, "jobs": opts.jobs}
+    finalize(report, cells, out, expectations or [], compare)
+    report["wall_ms"] = round((time.perf_counter() - t_start) * 1000, 1)
+    return report
+
+
+def _first_program(c: dict) -> str | None:
+    m = c.get("manifest")
+    return next(iter(m["programs"]), None) if m else None
+
+
+def _tool_versions() -> dict:
+    try:
+        from ..compiler import tool_versions
+        return tool_versions()
+    except Exception as exc:  # noqa: BLE001 — the report is still useful without them
+        from .. import __version__
+        return {"prism": __version__, "error": str(exc)}
+
+
+def finalize(report: dict, cells: list[MatrixCell], out: Path, expectations, compare=None) -> None:
+    """Cross tier over every cell, expectations, totals; `report["cells"]` in canonical order."""
+    from . import expectations as exp_mod
+
+    cells.sort(key=sort_key)
+    cross_tier(cells, out, compare)
+    stale = exp_mod.apply(cells, expectations)
+    report["stale_expectations"] = [e.__dict__ for e in stale]
+    report["cells"] = cells
+    report["totals"] = totals(cells)
+
+
+def totals(cells: list[MatrixCell]) -> dict:
+    from .model import STATUSES
+
+    t = {s: sum(c.status == s for c in cells) for s in STATUSES}
+    t["cells"] = len(cells)
+    t["unexpected_fail"] = sum(c.unexpected == "fail" for c in cells)
+    t["unexpected_pass"] = sum(c.unexpected == "pass" for c in cells)
+    return t

@@ -1,0 +1,103 @@
+"""summary.md: a compact Markdown report fit for $GITHUB_STEP_SUMMARY."""
+from __future__ import annotations
+
+from .model import FAILING, MatrixCell, sort_key
+
+MARK = {"pass": "✓", "fail": "✗", "crash": "✗", "timeout": "✗", "expected-fail": "≈", "unsupported": "–"}
+
+
+def columns(cells: list[MatrixCell]) -> list[str]:
+    seen: dict[str, tuple] = {}
+    for c in sorted(cells, key=lambda c: (sort_key(c)[3:], c.target)):
+        seen.setdefault(c.column, None)
+    return list(seen)
+
+
+def group_mark(group: list[MatrixCell]) -> str:
+    """One mark for all frames of a shader × target × renderer: the worst of them."""
+    statuses = {c.status for c in group}
+    for s in ("crash", "timeout", "fail", "expected-fail", "unsupported", "pass"):
+        if s in statuses:
+            mark = MARK[s]
+            break
+    if any(c.unexpected == "pass" for c in group):
+        mark = "✓!"
+    return mark
+
+
+def _flip(v) -> str:
+    return "" if v is None else f" {v:.3f}"
+
+
+def render(report: dict) -> str:
+    cells: list[MatrixCell] = report["cells"]
+    cols = columns(cells)
+    by: dict[tuple, list[MatrixCell]] = {}
+    for c in cells:
+        by.setdefault((c.shader, c.column), []).append(c)
+    t = report["totals"]
+    unexpected = [c for c in cells if c.unexpected]
+    verdict = "**FAILED**" if unexpected else "**OK**"
+    lines = [f"## Prism compatibility matrix — {verdict}", "",
+             f"{t['cells']} cells: {t['pass']} pass, {t['fail'] + t['crash'] + t['timeout']} fail "
+             f"({t['crash']} crash, {t['timeout']} timeout), {t['expected-fail']} expected-fail, "
+             f"{t['unsupported']} unsupported; {t['unexpected_fail']} unexpected fail, "
+             f"{t['unexpected_pass']} unexpected pass" +
+             (f"; wall {report['wall_ms'] / 1000:.1f} s" if report.get("wall_ms") else ""), "",
+             "✓ pass · ✗ fail/crash/timeout · ≈ expected fail · – unsupported (compiled, not drawn) · ✓! unexpected "
+             "pass; number: worst FLIP mean over the cell's frames", ""]
+    lines.append("| shader | " + " | ".join(cols) + " |")
+    lines.append("|---|" + "---|" * len(cols))
+    for shader in sorted({c.shader for c in cells}):
+        row = [f"`{shader}`"]
+        for col in cols:
+            g = by.get((shader, col))
+            if not g:
+                row.append("")
+                continue
+            flips = [c.worst_flip() for c in g if c.worst_flip() is not None]
+            row.append(group_mark(g) + _flip(max(flips) if flips else None))
+        lines.append("| " + " | ".join(row) + " |")
+    lines += ["", "| target/renderer | cells | pass | worst FLIP | init ms (mean) | pipeline ms (mean) | "
+                  "frame ms (mean) | compile ms (mean) |", "|---|---|---|---|---|---|---|---|"]
+    for col in cols:
+        g = [c for c in cells if c.column == col]
+        drawn = [c for c in g if c.image]
+        flips = [c.worst_flip() for c in g if c.worst_flip() is not None]
+
+        def mean(vals):
+            vals = list(vals)
+            return f"{sum(vals) / len(vals):.1f}" if vals else "–"
+        worst = f"{max(flips):.4f}" if flips else "–"
+        lines.append(f"| {col} | {len(g)} | {sum(c.status == 'pass' for c in g)} | {worst} | "
+                     f"{mean(c.init_ms for c in drawn)} | {mean(c.pipeline_ms for c in drawn)} | "
+                     f"{mean(c.frame_ms for c in drawn)} | {mean(c.compile_ms for c in g)} |")
+    if unexpected:
+        lines += ["", "### Unexpected results", ""]
+        for c in unexpected:
+            why = ("listed as failing (" + (c.expectation or "") + ") but passes") if c.unexpected == "pass" \
+                else "; ".join(c.diagnostics[:3]) or c.raw_status
+            lines.append(f"- `{c.key}` **{'unexpected pass' if c.unexpected == 'pass' else c.raw_status}**: "
+                         f"{_md(why)}")
+    expected = [c for c in cells if c.status == "expected-fail"]
+    if expected:
+        lines += ["", f"<details><summary>{len(expected)} expected failures</summary>", ""]
+        lines += [f"- `{c.key}`: {_md(c.expectation or '')}" for c in expected]
+        lines += ["", "</details>"]
+    renderers = report.get("renderers") or {}
+    if renderers or report.get("tool_versions"):
+        lines += ["", "<details><summary>devices and tools</summary>", ""]
+        lines += [f"- {r}: {d.get('device', '')} ({d.get('driver', '')})" for r, d in sorted(renderers.items())]
+        tv = report.get("tool_versions") or {}
+        if tv:
+            lines.append("- " + ", ".join(f"{k} {v}" for k, v in tv.items()))
+        lines += ["", "</details>"]
+    return "\n".join(lines) + "\n"
+
+
+def _md(s: str) -> str:
+    return s.replace("|", "\\|").replace("\n", " ")[:400]
+
+
+def failing(cells) -> list[MatrixCell]:
+    return [c for c in cells if c.raw_status in FAILING]
