@@ -1,0 +1,53 @@
+// Precision probe family: mediump. Each program evaluates up to three builtins/expressions per pixel on a
+// 32x32 RGBA32F target (r, g, b = results; a = the pixel's input index, so any row order reads back).
+// Inputs: one table of uvec4 rows (float bits, uintBitsToFloat) in the uniform block ProbeInputs,
+// S rows per pixel (pixel i reads data[i*S .. i*S+S-1]); the table, ranges, references and spec
+// bounds live in toolchain/precision/probes.py.
+@module mediump
+@pipeline mediump cull=none depth=none color_format[0]=rgba32float
+@pipeline highp_twin cull=none depth=none color_format[0]=rgba32float
+
+@vs vs
+// A fullscreen triangle, no vertex buffer.
+void main() {
+    vec2 p = vec2(float((gl_VertexIndex << 1) & 2), float(gl_VertexIndex & 2));
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+@end
+
+@block probe_inputs
+layout(binding=0) uniform ProbeInputs {
+    uvec4 data[1024];
+} inp;
+out vec4 result;
+int probe_index() { return int(gl_FragCoord.y) * 32 + int(gl_FragCoord.x); }
+vec4 arg(int i, int k, int stride) { return uintBitsToFloat(inp.data[min(i * stride + k, 1023)]); }
+@end
+
+@fs mediump_fs
+@include_block probe_inputs
+void main() {
+    int i = probe_index();
+    vec4 a = arg(i, 0, 1);
+    mediump float x = a.x;
+    mediump float y = a.y;
+    mediump float z = a.z;
+    mediump float w = a.w;
+    mediump float s = sin(x);
+    mediump float e = exp(y);
+    mediump float q = z * z - w;                 // overflows fp16 (65504) for |z| > 256
+    result = vec4(s, e, q, float(i));
+}
+@end
+
+@fs highp_twin_fs
+@include_block probe_inputs
+void main() {
+    int i = probe_index();
+    vec4 a = arg(i, 0, 1);
+    result = vec4(sin(a.x), exp(a.y), a.z * a.z - a.w, float(i));
+}
+@end
+
+@program mediump vs mediump_fs
+@program highp_twin vs highp_twin_fs

@@ -1,0 +1,46 @@
+// Precision probe family: trig. Each program evaluates up to three builtins/expressions per pixel on a
+// 32x32 RGBA32F target (r, g, b = results; a = the pixel's input index, so any row order reads back).
+// Inputs: one table of uvec4 rows (float bits, uintBitsToFloat) in the uniform block ProbeInputs,
+// S rows per pixel (pixel i reads data[i*S .. i*S+S-1]); the table, ranges, references and spec
+// bounds live in toolchain/precision/probes.py.
+@module trig
+@pipeline trig cull=none depth=none color_format[0]=rgba32float
+@pipeline atrig cull=none depth=none color_format[0]=rgba32float
+
+@vs vs
+// A fullscreen triangle, no vertex buffer.
+void main() {
+    vec2 p = vec2(float((gl_VertexIndex << 1) & 2), float(gl_VertexIndex & 2));
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+@end
+
+@block probe_inputs
+layout(binding=0) uniform ProbeInputs {
+    uvec4 data[1024];
+} inp;
+out vec4 result;
+int probe_index() { return int(gl_FragCoord.y) * 32 + int(gl_FragCoord.x); }
+vec4 arg(int i, int k, int stride) { return uintBitsToFloat(inp.data[min(i * stride + k, 1023)]); }
+@end
+
+@fs trig_fs
+@include_block probe_inputs
+void main() {
+    int i = probe_index();
+    vec4 a = arg(i, 0, 1);
+    result = vec4(sin(a.x), cos(a.x), atan(a.y), float(i));
+}
+@end
+
+@fs atrig_fs
+@include_block probe_inputs
+void main() {
+    int i = probe_index();
+    vec4 a = arg(i, 0, 1);
+    result = vec4(atan(a.x, a.y), asin(a.z), acos(a.w), float(i));
+}
+@end
+
+@program trig vs trig_fs
+@program atrig vs atrig_fs
