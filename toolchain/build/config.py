@@ -159,7 +159,7 @@ def expand_sources(root: Path, patterns: list[str], path: Path) -> list[Source]:
         base = _glob_base(pat)
         for hit in sorted(glob.glob(os.path.join(glob.escape(str(root)), pat), recursive=True)):
             if os.path.isfile(hit):
-                rel = Path(hit).relative_to(root).as_posix()
+                rel = Path(os.path.relpath(hit, root)).as_posix()
                 found.setdefault(rel, (base,))
     groups: dict[str, list[str]] = {}
     names: dict[str, str] = {}
