@@ -88,8 +88,10 @@ def _inherited_mix(x, y, t):
     return np.maximum(f1, f2)
 
 
-def tolerance(func: str, args: list[np.ndarray], ref: np.ndarray, fp16: bool = False) -> Tol:
-    """What the spec allows for `func` at these inputs (float64 arrays of float32 values)."""
+def tolerance(func: str, args: list[np.ndarray], ref: np.ndarray, fp16: bool = False, target: str = "") -> Tol:
+    """What the spec allows for `func` at these inputs (float64 arrays of float32 values). `target`
+    picks the API where they differ (asin/acos: WGSL's absolute bound for wgsl, else Vulkan/GLSL's
+    bound inherited from atan2(x, sqrt(1 - x*x)))."""
     if fp16:
         return _tolerance16(func, args, ref)
     std = _all_ok(args, ref)
@@ -105,9 +107,14 @@ def tolerance(func: str, args: list[np.ndarray], ref: np.ndarray, fp16: bool = F
             return Tol(std, ulp=4096.0, rule="4096 ULP")
         if func == "atan2":
             return Tol(std & ~((args[0] == 0) & (args[1] == 0)), ulp=4096.0, rule="4096 ULP; atan(0,0) undefined")
-        if func in ("asin", "acos"):
+        if func in ("asin", "acos") and target.startswith("wgsl"):
             return Tol(std & (np.abs(x) <= 1), abs=6.77e-5 if func == "asin" else 6.81e-5,
                        rule="WGSL abs 6.77e-5 / 6.81e-5 on [-1, 1]")
+        if func in ("asin", "acos"):
+            s = np.sqrt(np.maximum(1 - x * x, 0))
+            e_s = 4.5 * ulp32(s) + (0.5 * ulp32(x * x) + 0.5 * ulp32(1 - x * x)) / np.where(s > 0, 2 * s, np.nan)
+            return Tol(std & (np.abs(x) < 1), abs=4096 * ulp32(ref) + np.abs(x) * e_s,
+                       rule="Vulkan/GLSL: inherited from atan2(x, sqrt(1 - x*x)) (WGSL: abs 6.77e-5)")
         if func in ("exp", "exp2"):
             return Tol(std, ulp=3 + 2 * np.abs(x), rule="3 + 2|x| ULP")
         if func in ("log", "log2"):

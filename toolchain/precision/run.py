@@ -154,7 +154,7 @@ def judge_probe(p: probes_mod.Probe, table: np.ndarray, spans, got: np.ndarray, 
             args = [table[a:b, c].astype(np.float64) for c in lane.cols]
             g = got[a:b, li]
             cells.append({**base, "lane": lane.name, "func": lane.func, "range": name,
-                          **judge_cell(lane.func, args, g, p.fp16)})
+                          **judge_cell(lane.func, args, g, p.fp16, base.get("target", ""))})
     return cells
 
 
@@ -163,9 +163,9 @@ def _f(x) -> float | str:
     return x if np.isfinite(x) else ("nan" if np.isnan(x) else ("inf" if x > 0 else "-inf"))
 
 
-def judge_cell(func: str, args: list[np.ndarray], got: np.ndarray, fp16: bool = False) -> dict:
+def judge_cell(func: str, args: list[np.ndarray], got: np.ndarray, fp16: bool = False, target: str = "") -> dict:
     ref = reference(func, args, fp16)
-    tol = bounds.tolerance(func, args, ref, fp16)
+    tol = bounds.tolerance(func, args, ref, fp16, target)
     j = bounds.judge(got, ref, tol, fp16)
     d = tol.defined
     n_def = int(d.sum())
@@ -206,8 +206,11 @@ def judge_cell(func: str, args: list[np.ndarray], got: np.ndarray, fp16: bool = 
                 out["fused"] = {"n": nf, "of": int(differ.sum())}
                 notes.append(f"fused in {nf}/{int(differ.sum())} elements where fused != unfused")
     if fp16:
-        ref64 = FUNCS[func](*args)
-        tol64 = bounds.tolerance(func, args, ref64, True)
+        # an fp16 device vs the exact result at the fp16-rounded inputs: shows range (overflow) hazards
+        args16 = [np.asarray(x, np.float64).astype(np.float16).astype(np.float64) for x in args]
+        with np.errstate(all="ignore"):
+            ref64 = np.where(np.all([np.isfinite(x) for x in args16], axis=0), FUNCS[func](*args16), FUNCS[func](*args))
+        tol64 = bounds.tolerance(func, args16, ref64, True)
         a16, u16 = bounds.errors(ref, ref64, True)
         ok16 = bounds._within(a16, u16, tol64) | ~np.isfinite(ref64)
         fin = np.isfinite(ref64)

@@ -1,0 +1,227 @@
+"""precision.json, precision.md and speed_vs_error.png from `run.run` (+ `scenes.run_scenes`) results."""
+from __future__ import annotations
+
+import json
+from collections import defaultdict
+from pathlib import Path
+
+MARK = {"pass": "ok", "fail": "FAIL", "undefined": "undef", "error": "ERR"}
+
+
+def _num(v) -> float:
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return float("inf")
+
+
+def _g(v) -> str:
+    x = _num(v)
+    if x != x:
+        return "nan"
+    if x in (float("inf"), float("-inf")):
+        return "inf"
+    return f"{x:.3g}"
+
+
+def summary(results: dict) -> dict:
+    cells = results["cells"]
+    by = defaultdict(int)
+    for c in cells:
+        by[c["status"]] += 1
+    lanes = {(c["probe"], c["lane"]) for c in cells}
+    ranges = {(c["probe"], c["lane"], c["range"]) for c in cells}
+    cols = {(c["renderer"], c["target"]) for c in cells}
+    return {"cells": len(cells), "by_status": dict(by), "builtins": len(lanes), "lane_ranges": len(ranges),
+            "renderer_targets": len(cols), "renderers": sorted({c["renderer"] for c in cells}),
+            "optimize": sorted({c["optimize"] for c in cells})}
+
+
+def speed_rows(results: dict) -> list[dict]:
+    """Per (optimize, renderer, target): compile ms (sum over probe files), render/pipeline ms (mean),
+    #fail, #pass, and the largest ULP error over the defined cells."""
+    groups = defaultdict(list)
+    for c in results["cells"]:
+        groups[(c["optimize"], c["renderer"], c["target"])].append(c)
+    comp = defaultdict(float)
+    for c in results.get("compiles", []):
+        comp[(c["optimize"], c["target"])] += c["compile_ms"]
+    rend = defaultdict(list)
+    for r in results.get("renders", []):
+        if r.get("status") == "ok":
+            rend[(r["optimize"], r["renderer"], r["target"])].append(r)
+    rows = []
+    for k, cs in sorted(groups.items()):
+        rs = rend.get(k, [])
+        defined = [c for c in cs if c["status"] in ("pass", "fail")]
+        rows.append({"optimize": k[0], "renderer": k[1], "target": k[2], "compile_ms": round(comp[(k[0], k[2])], 1),
+                     "render_ms": round(sum(r["render_ms"] for r in rs) / max(len(rs), 1), 3),
+                     "pipeline_ms": round(sum(r["pipeline_ms"] for r in rs) / max(len(rs), 1), 1),
+                     "pass": sum(c["status"] == "pass" for c in cs), "fail": sum(c["status"] == "fail" for c in cs),
+                     "undefined": sum(c["status"] == "undefined" for c in cs),
+                     "max_ulp_defined": max((_num(c.get("max_ulp")) for c in defined), default=0.0)})
+    return rows
+
+
+def option_rows(results: dict) -> list[dict]:
+    """Side by side: mediump vs its highp twin, `precise` vs contracted a*b+c (per renderer x target)."""
+    out = []
+    rend = {(r["probe"], r["renderer"], r["target"], r["optimize"]): r for r in results.get("renders", [])
+            if r.get("status") == "ok"}
+    cells = results["cells"]
+    for (pa, pb, what) in (("mediump", "highp_twin", "relaxed precision (mediump) vs highp"),):
+        for key in sorted({(c["renderer"], c["target"], c["optimize"]) for c in cells if c["probe"] == pa}):
+            ra, rb = rend.get((pa, *key)), rend.get((pb, *key))
+            ea = [c for c in cells if c["probe"] == pa and (c["renderer"], c["target"], c["optimize"]) == key]
+            eb = [c for c in cells if c["probe"] == pb and (c["renderer"], c["target"], c["optimize"]) == key]
+            dev = [c["fp16_device"] for c in ea if "fp16_device" in c]
+            out.append({"option": what, "renderer": key[0], "target": key[1], "optimize": key[2],
+                        "a_render_ms": ra and ra["render_ms"], "b_render_ms": rb and rb["render_ms"],
+                        "a_compile_ms": ra and ra["compile_ms"], "b_compile_ms": rb and rb["compile_ms"],
+                        "a_max_abs": max((_num(c.get("max_abs")) for c in ea), default=0.0),
+                        "b_max_abs": max((_num(c.get("max_abs")) for c in eb if c["status"] != "undefined"),
+                                         default=0.0),
+                        "fp16_device_fail": sum(d["status"] == "fail" for d in dev)})
+    for c in cells:
+        if c["probe"] == "muladd" and "fused" in c:
+            out.append({"option": f"contraction: {c['lane']}", "renderer": c["renderer"], "target": c["target"],
+                        "optimize": c["optimize"], "range": c["range"], "status": c["status"],
+                        "fused": f"{c['fused']['n']}/{c['fused']['of']}", "max_ulp": c.get("max_ulp")})
+    return out
+
+
+def markdown(results: dict) -> str:
+    s = summary(results)
+    cells = results["cells"]
+    cols = sorted({(c["renderer"], c["target"]) for c in cells}, key=lambda x: (x[0], x[1]))
+    opts = s["optimize"]
+    L = ["# Prism precision report", "",
+         f"{s['cells']} cells: {s['builtins']} builtins/expressions, {s['lane_ranges']} builtin x input-range rows, "
+         f"{s['renderer_targets']} renderer x target columns, optimization {', '.join(opts)}. "
+         f"Status counts: {', '.join(f'{k} {v}' for k, v in sorted(s['by_status'].items()))}.", "",
+         "Each cell: status and the measured max error in ULPs (float32 ULPs at the reference value; fp16 ULPs for "
+         "mediump; for matrices ULPs of the result's magnitude). `undef` = the spec gives no bound there "
+         "(measured error still shown). Bounds: toolchain/precision/bounds.py.", ""]
+    for r, info in sorted(results.get("renderers", {}).items()):
+        L.append(f"- {r}: {info.get('device')} — {info.get('driver')}")
+    L.append("")
+    fails = [c for c in cells if c["status"] in ("fail", "error")]
+    L += ["## Failures", ""]
+    if not fails:
+        L.append("none")
+    for c in fails:
+        w = c.get("worst", {})
+        L.append(f"- **{c['lane']}** [{c['range']}] {c['renderer']}/{c['target']} -O{c['optimize'][1:] or ''}: "
+                 f"{c['status']}, max {_g(c.get('max_ulp'))} ULP, abs {_g(c.get('max_abs'))} ({c.get('rule', '')}); "
+                 f"{c.get('n_fail', '?')}/{c.get('n_defined', '?')} elements; worst input {w.get('input')} got "
+                 f"{w.get('got')} want {w.get('ref')} {'; '.join(c.get('notes', []))} {c.get('message', '')}")
+    for o in opts:
+        L += ["", f"## Table (-{o})", "",
+              "| builtin | range | " + " | ".join(f"{r}/{t}" for r, t in cols) + " |",
+              "|---|---|" + "---|" * len(cols)]
+        rows = defaultdict(dict)
+        order = []
+        for c in cells:
+            if c["optimize"] != o:
+                continue
+            k = (c["probe"], c["lane"], c["range"])
+            if k not in rows:
+                order.append(k)
+            rows[k][(c["renderer"], c["target"])] = c
+        for k in order:
+            vals = []
+            for col in cols:
+                c = rows[k].get(col)
+                if c is None:
+                    vals.append("")
+                    continue
+                v = f"{MARK.get(c['status'], c['status'])} {_g(c.get('max_ulp'))}"
+                if "fp16_device" in c and c["fp16_device"]["status"] == "fail":
+                    v += " (fp16 dev FAIL)"
+                vals.append(v)
+            L.append(f"| {k[1]} | {k[2]} | " + " | ".join(vals) + " |")
+    L += ["", "## Speed against error", "",
+          "| -O | renderer | target | compile ms (all probe files) | render ms (mean) | pipeline ms (mean) | pass | fail | undef | max ULP (defined) |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in speed_rows(results):
+        L.append(f"| {r['optimize']} | {r['renderer']} | {r['target']} | {r['compile_ms']} | {r['render_ms']} | "
+                 f"{r['pipeline_ms']} | {r['pass']} | {r['fail']} | {r['undefined']} | {_g(r['max_ulp_defined'])} |")
+    L += ["", "### Options side by side", "",
+          "| option | renderer | target | -O | details |", "|---|---|---|---|---|"]
+    for r in option_rows(results):
+        det = ", ".join(f"{k}={_g(v) if isinstance(v, float) else v}" for k, v in r.items()
+                        if k not in ("option", "renderer", "target", "optimize"))
+        L.append(f"| {r['option']} | {r['renderer']} | {r['target']} | {r['optimize']} | {det} |")
+    L += ["", "Not measurable here: naga bounds-check policies (Prism does not expose them; wgpu applies its own "
+          "when it consumes WGSL) and MSL fast-math (a Metal compiler flag; there is no Metal renderer).", ""]
+    if results.get("scene_rows"):
+        L += scene_markdown(results["scene_rows"])
+    return "\n".join(L) + "\n"
+
+
+def scene_markdown(rows: list[dict]) -> list[str]:
+    cols = sorted({(r["renderer"], r["target"]) for r in rows})
+    L = ["## Scene hard cases: image error against scale", "",
+         "distance / scale: mean |diff| (1/255) vs the same cell at distance 0 / scale 1, and % of pixels off by > 16. "
+         "depth: % of the front quad showing the back quad (delta apart at distance 50, near 0.01, far 1e5).", ""]
+    for sweep in ("distance", "scale", "depth"):
+        vals = sorted({r["value"] for r in rows if r["sweep"] == sweep})
+        L += [f"### {sweep}", "", f"| {sweep} | " + " | ".join(f"{r}/{t}" for r, t in cols) + " |",
+              "|---|" + "---|" * len(cols)]
+        for v in vals:
+            cells = []
+            for col in cols:
+                r = next((x for x in rows if x["sweep"] == sweep and x["value"] == v and
+                          (x["renderer"], x["target"]) == col), None)
+                if r is None:
+                    cells.append("")
+                elif r["status"] != "ok":
+                    cells.append("ERR")
+                elif sweep == "depth":
+                    cells.append(f"{100 * r['back_showing']:.1f}%")
+                else:
+                    cells.append(f"{r['mean_abs_255']:.3g} / {100 * r['frac_off_16']:.2f}%")
+            L.append(f"| {v:g} | " + " | ".join(cells) + " |")
+        L.append("")
+    return L
+
+
+def plot(results: dict, path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = speed_rows(results)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    colors = {"O0": "tab:blue", "O": "tab:orange", "Os": "tab:green"}
+    for r in rows:
+        y = max(r["max_ulp_defined"], 1e-3)
+        y = min(y, 1e12)
+        for ax, x in ((axes[0], r["compile_ms"]), (axes[1], r["render_ms"])):
+            ax.scatter([x], [y], color=colors.get(r["optimize"], "gray"), s=30)
+            ax.annotate(f"{r['renderer']}/{r['target']}", (x, y), fontsize=6, alpha=0.7)
+    for ax, lab in ((axes[0], "compile time, all probe files (ms)"), (axes[1], "render time per probe (ms)")):
+        ax.set_xlabel(lab)
+        ax.set_ylabel("max ULP error over spec-bounded cells")
+        ax.set_yscale("log")
+        ax.grid(alpha=0.3)
+    for o, c in colors.items():
+        axes[0].scatter([], [], color=c, label=f"-{o}")
+    axes[0].legend(fontsize=8)
+    fig.suptitle("Prism precision: speed against error")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write(results: dict, out_dir: Path) -> dict:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    results = {"schema": "prism-precision/1", "summary": summary(results), "speed": speed_rows(results),
+               "options": option_rows(results), **results}
+    (out_dir / "precision.json").write_text(json.dumps(results, separators=(",", ":"), default=str), encoding="utf-8")
+    (out_dir / "precision.md").write_text(markdown(results), encoding="utf-8")
+    try:
+        plot(results, out_dir / "speed_vs_error.png")
+    except ImportError:
+        pass
+    return results
