@@ -22,7 +22,7 @@ def register(sub) -> None:
     p.add_argument("paths", nargs="+", metavar="PATH",
                    help="shader directories or files (or `merge` followed by report directories)")
     p.add_argument("-o", "--output", default="report", help="report directory (default: report/)")
-    p.add_argument("--targets", help="comma-separated targets (default: the default targets)")
+    p.add_argument("--targets", help="comma-separated targets (default: every profile in targets/)")
     p.add_argument("--renderers", help="comma-separated (default: lavapipe,osmesa,egl,wgpu)")
     p.add_argument("--frames", help="comma-separated timer values for every shader (default: each scene's)")
     p.add_argument("--jobs", type=int, default=2, help="compile workers / renderer processes at once (default 2)")

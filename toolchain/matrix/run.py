@@ -25,7 +25,7 @@ SOURCE_SUFFIXES = (".glsl", ".wgsl")
 
 @dataclass
 class Options:
-    targets: list[str] | None = None      # None: the default targets
+    targets: list[str] | None = None      # None: every target profile (targets/*.toml)
     renderers: list[str] | None = None    # None: every renderer
     frames: list[float] | None = None     # None: each scene's
     jobs: int = 2
@@ -92,7 +92,7 @@ def plan(paths: list[str], opts: Options) -> Plan:
     from ..render.scene import load_scene
     from ..validate import RENDERERS, renderer_targets
 
-    targets = [t.name for t in targets_mod.resolve(opts.targets)]
+    targets = [t.name for t in targets_mod.resolve(opts.targets if opts.targets else list(targets_mod.all_targets()))]
     renderers = list(opts.renderers or RENDERERS)
     bad = [r for r in renderers if r not in RENDERERS]
     if bad:
@@ -266,7 +266,11 @@ def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progr
             x.render_status, x.reasons["render"] = "fail", ["the scene has no frames"]
             cells.append(x)
 
-    todo = {k: [t for t in ts if compiled[k[1]][t]["status"] == "ok"] for k, ts in tasks.items()}
+    from ..validate import renderer_targets
+
+    # validate's order within a renderer's batch (its first request also pays the context start-up)
+    todo = {k: sorted((t for t in ts if compiled[k[1]][t]["status"] == "ok"), key=renderer_targets(k[0]).index)
+            for k, ts in tasks.items()}
     todo = {k: ts for k, ts in todo.items() if ts and pl.shaders[k[1]].frames}
     compare = Comparer()
     # The slowest renderer first, so the other worker fills in meanwhile.
