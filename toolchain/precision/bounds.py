@@ -200,9 +200,10 @@ def judge(got: np.ndarray, ref: np.ndarray, tol: Tol, fp16: bool = False) -> dic
     """Per-element pass mask and errors for one lane x range."""
     a, u = errors(got, ref, fp16, tol.scale)
     ok = _within(a, u, tol)
-    for alt in tol.alts:
+    for alt in tol.alts:     # the error reported is the distance to the nearest acceptable result
         a2, u2 = errors(got, alt, fp16, tol.scale)
         ok |= _within(a2, u2, tol)
+        a, u = np.minimum(a, a2), np.minimum(u, u2)
     return {"abs": a, "ulp": u, "ok": ok}
 
 

@@ -212,7 +212,7 @@ def judge_cell(func: str, args: list[np.ndarray], got: np.ndarray, fp16: bool = 
             ref64 = np.where(np.all([np.isfinite(x) for x in args16], axis=0), FUNCS[func](*args16), FUNCS[func](*args))
         tol64 = bounds.tolerance(func, args16, ref64, True)
         a16, u16 = bounds.errors(ref, ref64, True)
-        ok16 = bounds._within(a16, u16, tol64) | ~np.isfinite(ref64)
+        ok16 = (bounds._within(a16, u16, tol64) & np.isfinite(ref)) | ~np.isfinite(ref64)   # fp16 overflow fails
         fin = np.isfinite(ref64)
         out["fp16_device"] = {"status": "pass" if bool(ok16[fin].all()) else "fail",
                               "max_ulp16": _f(u16[fin].max()) if fin.any() else 0.0,
