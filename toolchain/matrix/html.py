@@ -113,7 +113,7 @@ def _cell_td(c: MatrixCell | None) -> str:
     if c is None:
         return "<td></td>"
     cls = f"cell {c.status}" + (" unexpected" if c.unexpected else "")
-    label = MARK.get(c.status, "?") + " " + c.status + (f" ({c.unexpected})" if c.unexpected else "")
+    label = MARK.get(c.status, "?") + " " + c.status + (" (unexpected)" if c.unexpected else "")
     flip = c.worst_flip()
     img = f'<img class="thumb" src="{html.escape(c.image)}" alt="{html.escape(c.key)}" loading="eager">' \
         if c.image else ""
