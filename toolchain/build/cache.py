@@ -34,24 +34,33 @@ def _h(obj) -> str:
     return hashlib.sha256(json.dumps(obj, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
 
 
+_STAMP_FILES = ("__init__.py", "_native_loader.py", "build_one.py", "bundle.py", "compiler.py", "errors.py",
+                "targets.py", "descriptors.py")
+_STAMP_DIRS = ("front", "hub", "back", "pipeline", "codegen")
+
+
 def toolchain_stamp() -> str:
-    """A cheap identity of the installed toolchain: stat of its Python files, target profiles and the
-    native library (any edit, reinstall or rebuild changes it)."""
-    items = []
-    roots = [_TOOLCHAIN, _TOOLCHAIN.parent / "targets"]
-    for root in roots:
-        if not root.is_dir():
+    """Identity of what shapes the outputs: the text of the compiler's Python modules (front ends, hub,
+    emitters, descriptors, codegen), the target profiles, and the native library's size and mtime (a
+    rebuild or reinstall changes it). Renderers, validation and the CLI are not part of it."""
+    h = hashlib.sha256()
+    paths = [_TOOLCHAIN / f for f in _STAMP_FILES]
+    for d in _STAMP_DIRS:
+        paths += sorted((_TOOLCHAIN / d).glob("*.py"))
+    paths += sorted((_TOOLCHAIN.parent / "targets").glob("*.toml"))
+    for p in paths:
+        try:
+            with open(p, "rb") as f:
+                data = f.read()
+        except OSError:
             continue
-        for dirpath, dirs, names in os.walk(root):
-            dirs[:] = sorted(d for d in dirs if d != "__pycache__")
-            for n in sorted(names):
-                if n.endswith((".py", ".toml", ".so", ".json", ".pyd", ".dylib")):
-                    try:
-                        st = os.stat(os.path.join(dirpath, n))
-                    except OSError:
-                        continue
-                    items.append((os.path.join(dirpath, n), st.st_size, st.st_mtime_ns))
-    return _h(items)
+        h.update(f"{p.name}\0{len(data)}\0".encode())
+        h.update(data)
+    for p in sorted(_TOOLCHAIN.glob("_native*")):
+        if p.suffix in (".so", ".pyd", ".dylib"):
+            st = p.stat()
+            h.update(f"{p.name}\0{st.st_size}\0{st.st_mtime_ns}".encode())
+    return h.hexdigest()
 
 
 class Cache:
