@@ -110,6 +110,10 @@ def test_build_layout_noop_and_include_edit(tmp_path):
     r = build(d)
     assert "compiled 0" in r.stdout and "up to date 8" in r.stdout
     assert snapshot(d / "out", d / ".prism-cache") == before  # nothing rewritten, not even the cache
+    probe = ("import sys; from toolchain.cli import main; main(['build', '-q']); "
+             "print(sorted(m for m in sys.modules if m in ('toolchain._native', 'toolchain.compiler', 'numpy')))")
+    r = subprocess.run([sys.executable, "-c", probe], cwd=d, capture_output=True, text=True, env=_env(), timeout=60)
+    assert r.returncode == 0 and r.stdout.strip() == "[]", r.stdout + r.stderr  # the warm path stays light
 
     # editing the include rebuilds exactly its dependents (lights_array), cube's files untouched
     inc = d / "shaders/include/lighting.glsl"
