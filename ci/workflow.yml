@@ -40,7 +40,7 @@ jobs:
           PATH=/opt/venv/bin:$PATH PYTHON=/opt/venv/bin/python ci/bootstrap
       - name: Matrix part for ${{ matrix.renderer }}
         # The merge job decides pass/fail: a part cannot judge the cross-renderer tier alone.
-        run: prism matrix shaders/ --renderers ${{ matrix.renderer }} -o part-${{ matrix.renderer }}/ --exit-zero
+        run: prism matrix shaders/ shaders/hard/ --renderers ${{ matrix.renderer }} -o part-${{ matrix.renderer }}/ --exit-zero
       - uses: actions/upload-artifact@v4
         if: always()
         with:

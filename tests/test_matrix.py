@@ -300,3 +300,20 @@ def test_bad_arguments_are_diagnostics(corpus, tmp_path):
     assert r.returncode == 1 and "unknown renderer 'vulkan9'" in r.stderr
     r = prism("matrix", "merge", tmp_path / "nothing", "-o", tmp_path / "y")
     assert r.returncode == 1 and "matrix.json" in r.stderr
+
+
+def test_matrix_report_includes_the_precision_probes(tmp_path):
+    src = tmp_path / "src"
+    src.mkdir()
+    shutil.copy(SHADERS / "hard" / "cube_far.glsl", src)
+    shutil.copy(SHADERS / "hard" / "cube_far.scene.toml", src)
+    out = tmp_path / "rep"
+    r = prism("matrix", src, "--renderers", "lavapipe", "--targets", "spirv", "-o", out, "--precision",
+              "--no-expectations", "-q", timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    m = json.loads((out / "matrix.json").read_text())
+    by = m["precision"]["summary"]["by_status"]
+    assert by.get("pass", 0) > 20 and set(by) <= {"pass", "fail", "undefined"}
+    assert (out / "precision" / "precision.md").read_text().startswith("# Prism precision report")
+    assert "Precision probes" in (out / "summary.md").read_text()
+    assert 'href="precision/precision.md"' in (out / "index.html").read_text()

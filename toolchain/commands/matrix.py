@@ -35,6 +35,8 @@ def register(sub) -> None:
                    help="rewrite the expectations file from this run (keeps the reasons of entries that remain)")
     p.add_argument("--exit-zero", action="store_true",
                    help="exit 0 even with unexpected results (for shard jobs whose merge decides)")
+    p.add_argument("--precision", action="store_true",
+                   help="also run the float precision probes (prism precision) into OUTPUT/precision/")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress output")
     p.add_argument("--errfmt", choices=["gcc", "msvc", "json"], default="gcc")
     p.set_defaults(run=run)
@@ -49,6 +51,21 @@ def _expectations_path(args) -> Path | None:
     if default.exists() or args.update_expectations:
         return default
     return None
+
+
+def _precision(args: argparse.Namespace, progress) -> dict:
+    """The precision probes for the same renderers/targets, written to OUTPUT/precision/; returns the
+    summary the matrix report links to (its scene hard cases run in the matrix itself)."""
+    from ..precision import report as prec_report
+    from ..precision.run import run as run_probes
+
+    out = Path(args.output) / "precision"
+    res = run_probes(renderers=[r.strip() for r in args.renderers.split(",")] if args.renderers else None,
+                     targets=args.targets.split(",") if args.targets else None, out_dir=str(out),
+                     timeout=args.timeout, log=progress.line if not args.quiet else (lambda s: None))
+    summary = prec_report.write(res, out)["summary"]
+    return {"path": "precision/precision.md", "json": "precision/precision.json",
+            "plot": "precision/speed_vs_error.png", "summary": summary}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -74,6 +91,8 @@ def run(args: argparse.Namespace) -> int:
                        jobs=max(1, args.jobs), shard=parse_shard(args.shard), timeout=args.timeout)
         report = run_matrix(args.paths, args.output, opts, progress=progress, expectations=expectations)
     report["expectations"] = str(exp_path) if exp_path else None
+    if args.precision:
+        report["precision"] = _precision(args, progress)
     files = write_all(report, args.output)
     cells = report["cells"]
     for c in cells:

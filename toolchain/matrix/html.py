@@ -141,6 +141,10 @@ def render(report: dict) -> str:
            + (f" · shards {html.escape(', '.join(report['shards']))}" if report.get("shards") else "")
            + " · " + html.escape(", ".join(f"{k} {v}" for k, v in (report.get("tool_versions") or {}).items()))
            + "</p>",
+           (f'<p>precision probes: {html.escape(", ".join(f"{k} {v}" for k, v in sorted(report["precision"]["summary"].get("by_status", {}).items())))}'
+            f' · <a href="{html.escape(report["precision"]["path"])}">precision.md</a>'
+            f' · <a href="{html.escape(report["precision"]["plot"])}">speed vs error</a></p>'
+            if report.get("precision") else ""),
            '<label><input type="checkbox" id="failures-only"> failures only</label>',
            '<table class="grid"><thead><tr><th class="row">shader / program / frame</th>'
            + "".join(f"<th>{html.escape(col)}</th>" for col in cols) + "</tr></thead><tbody>"]

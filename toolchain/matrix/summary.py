@@ -84,6 +84,11 @@ def render(report: dict) -> str:
         lines += ["", f"<details><summary>{len(expected)} expected failures</summary>", ""]
         lines += [f"- `{c.key}`: {_md(c.expectation or '')}" for c in expected]
         lines += ["", "</details>"]
+    prec = report.get("precision")
+    if prec:
+        by = prec["summary"].get("by_status", {})
+        lines += ["", f"**Precision probes** ({prec['summary'].get('cells', 0)} cells): "
+                  + ", ".join(f"{k} {v}" for k, v in sorted(by.items())) + f" — see `{prec['path']}`"]
     renderers = report.get("renderers") or {}
     if renderers or report.get("tool_versions"):
         lines += ["", "<details><summary>devices and tools</summary>", ""]
