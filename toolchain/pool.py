@@ -21,6 +21,9 @@ class JobResult:
 
 
 def _worker(conn, crumb, fn: Callable) -> None:
+    import faulthandler
+
+    faulthandler.disable()  # a crash is reported by the parent (with the library), not as a dump
     from . import _native_loader
     from .errors import PrismError
 

@@ -20,6 +20,7 @@ backend module never fails; a missing dependency surfaces as `RendererUnavailabl
 from __future__ import annotations
 
 import os
+import time
 from pathlib import Path
 
 BUILTIN = ("lavapipe", "osmesa", "egl", "wgpu")
@@ -67,3 +68,35 @@ def use_lavapipe_icd() -> str | None:
         os.environ["VK_ICD_FILENAMES"] = icd
         os.environ["VK_DRIVER_FILES"] = icd
     return icd
+
+
+def serve(request: dict, backend) -> dict:
+    """The request handling every backend shares: create the context (timed), run the op, always
+    release it. `backend` is the module: `NAME`, `_create_context()`, `_release(ctx)`,
+    `_info(ctx, init_ms)` and one `_op_NAME(ctx, request, init_ms)` per op besides "probe"."""
+    op = request.get("op", "probe")
+    handler = None if op == "probe" else getattr(backend, f"_op_{op}", None)
+    if op != "probe" and handler is None:
+        ops = ["probe"] + sorted(n[4:] for n in dir(backend) if n.startswith("_op_"))
+        raise ValueError(f"renderer {backend.NAME}: unsupported op {op!r} (supported: {', '.join(ops)})")
+    t0 = time.perf_counter()
+    ctx = backend._create_context()
+    init_ms = (time.perf_counter() - t0) * 1000.0
+    try:
+        return backend._info(ctx, init_ms) if handler is None else handler(ctx, request, init_ms)
+    finally:
+        backend._release(ctx)
+
+
+def clear_op(backend, ctx, request: dict, init_ms: float, clear_image) -> dict:
+    """The "clear" op: `clear_image(ctx, w, h, rgba) -> uint8 (h, w, 4)` clears an offscreen target and
+    reads it back; the PNG is written where the request says."""
+    from toolchain.render.compare import write_png
+
+    w, h, clear = clear_params(request)
+    out = output_path(request, backend.NAME, "clear")
+    t1 = time.perf_counter()
+    img = clear_image(ctx, w, h, clear)
+    render_ms = (time.perf_counter() - t1) * 1000.0
+    write_png(out, img)
+    return {**backend._info(ctx, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}

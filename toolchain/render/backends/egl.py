@@ -10,10 +10,10 @@ llvmpipe, else RendererUnavailable. Target and readback are the shared FBO code 
 from __future__ import annotations
 
 import os
-import time
+import sys
 from pathlib import Path
 
-from toolchain.render.backends import RendererUnavailable, clear_params, output_path
+from toolchain.render.backends import RendererUnavailable, clear_op, serve
 from toolchain.render.backends import _gl
 
 NAME = "egl"
@@ -61,50 +61,34 @@ def _info(ctx, init_ms: float) -> dict:
             "init_ms": round(init_ms, 3)}
 
 
+def _release(ctx) -> None:
+    ctx.release()
+
+
 def probe() -> dict:
-    t0 = time.perf_counter()
-    ctx = _create_context()
-    ms = (time.perf_counter() - t0) * 1000.0
-    try:
-        return _info(ctx, ms)
-    finally:
-        ctx.release()
+    return render({"op": "probe"})
 
 
 def render(request: dict) -> dict:
-    op = request.get("op", "probe")
-    if op == "probe":
-        return probe()
-    if op == "clear":
-        from toolchain.render.compare import write_png
-        w, h, clear = clear_params(request)
-        out = output_path(request, NAME, "clear")
-        t0 = time.perf_counter()
-        ctx = _create_context()
-        init_ms = (time.perf_counter() - t0) * 1000.0
-        try:
-            t1 = time.perf_counter()
-            fbo = _create_target(ctx, w, h)
-            fbo.clear(*clear, depth=1.0)
-            img = _readback(fbo, w, h)
-            render_ms = (time.perf_counter() - t1) * 1000.0
-            write_png(out, img)
-            return {**_info(ctx, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}
-        finally:
-            ctx.release()
-    if op == "draw":
-        from toolchain.render.backends._draw import load_job
-        job = load_job(request, NAME, "gl", TARGETS)
-        t0 = time.perf_counter()
-        ctx = _create_context()
-        init_ms = (time.perf_counter() - t0) * 1000.0
-        try:
-            info = _info(ctx, init_ms)
-            if job.target == "essl300":
-                # `#version 300 es` sources compiled by the desktop core context (GL_ARB_ES3_compatibility)
-                info["essl_context"] = ("desktop GL core + GL_ARB_ES3_compatibility" if
-                                        "GL_ARB_ES3_compatibility" in ctx.extensions else "desktop GL core")
-            return _gl.draw(ctx, job, info, init_ms)
-        finally:
-            ctx.release()
-    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear, draw)")
+    return serve(request, sys.modules[__name__])
+
+
+def _clear_image(ctx, w: int, h: int, clear):
+    fbo = _create_target(ctx, w, h)
+    fbo.clear(*clear, depth=1.0)
+    return _readback(fbo, w, h)
+
+
+def _op_clear(ctx, request: dict, init_ms: float) -> dict:
+    return clear_op(sys.modules[__name__], ctx, request, init_ms, _clear_image)
+
+
+def _op_draw(ctx, request: dict, init_ms: float) -> dict:
+    from toolchain.render.backends._draw import load_job
+    job = load_job(request, NAME, "gl", TARGETS)
+    info = _info(ctx, init_ms)
+    if job.target == "essl300":
+        # `#version 300 es` sources compiled by the desktop core context (GL_ARB_ES3_compatibility)
+        info["essl_context"] = ("desktop GL core + GL_ARB_ES3_compatibility" if
+                                "GL_ARB_ES3_compatibility" in ctx.extensions else "desktop GL core")
+    return _gl.draw(ctx, job, info, init_ms)

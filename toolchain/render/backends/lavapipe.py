@@ -11,12 +11,12 @@ and a framebuffer. `_readback` copies the colour image into a host-visible buffe
 """
 from __future__ import annotations
 
-import time
+import sys
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from toolchain.render.backends import RendererUnavailable, clear_params, output_path, use_lavapipe_icd
+from toolchain.render.backends import RendererUnavailable, clear_op, serve, use_lavapipe_icd
 
 NAME = "lavapipe"
 TARGETS = ("spirv",)
@@ -251,53 +251,36 @@ def _info(ctx: VkContext, init_ms: float) -> dict:
             "init_ms": round(init_ms, 3)}
 
 
+def _release(ctx: VkContext) -> None:
+    ctx.vk.vkDeviceWaitIdle(ctx.device)
+    ctx.destroy()
+
+
 def probe() -> dict:
-    t0 = time.perf_counter()
-    ctx = _create_context()
-    ms = (time.perf_counter() - t0) * 1000.0
-    try:
-        return _info(ctx, ms)
-    finally:
-        ctx.destroy()
+    return render({"op": "probe"})
 
 
 def render(request: dict) -> dict:
-    op = request.get("op", "probe")
-    if op == "probe":
-        return probe()
-    if op == "clear":
-        from toolchain.render.compare import write_png
-        w, h, clear = clear_params(request)
-        out = output_path(request, NAME, "clear")
-        t0 = time.perf_counter()
-        ctx = _create_context()
-        init_ms = (time.perf_counter() - t0) * 1000.0
-        try:
-            target = _create_target(ctx, w, h)
-            t1 = time.perf_counter()
+    return serve(request, sys.modules[__name__])
 
-            def record(cmd):
-                begin_render_pass(ctx, cmd, target, clear)
-                ctx.vk.vkCmdEndRenderPass(cmd)
-            ctx.submit(record)
-            img = _readback(ctx, target)
-            render_ms = (time.perf_counter() - t1) * 1000.0
-            write_png(out, img)
-            return {**_info(ctx, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}
-        finally:
-            ctx.destroy()
-    if op == "draw":
-        from toolchain.render.backends._draw import load_job
-        job = load_job(request, NAME, "vulkan", TARGETS)
-        t0 = time.perf_counter()
-        ctx = _create_context()
-        init_ms = (time.perf_counter() - t0) * 1000.0
-        try:
-            return _draw(ctx, job, init_ms)
-        finally:
-            ctx.vk.vkDeviceWaitIdle(ctx.device)
-            ctx.destroy()
-    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear, draw)")
+
+def _clear_image(ctx: VkContext, w: int, h: int, clear) -> np.ndarray:
+    target = _create_target(ctx, w, h)
+
+    def record(cmd):
+        begin_render_pass(ctx, cmd, target, clear)
+        ctx.vk.vkCmdEndRenderPass(cmd)
+    ctx.submit(record)
+    return _readback(ctx, target)
+
+
+def _op_clear(ctx: VkContext, request: dict, init_ms: float) -> dict:
+    return clear_op(sys.modules[__name__], ctx, request, init_ms, _clear_image)
+
+
+def _op_draw(ctx: VkContext, request: dict, init_ms: float) -> dict:
+    from toolchain.render.backends._draw import load_job
+    return _draw(ctx, load_job(request, NAME, "vulkan", TARGETS), init_ms)
 
 
 # --------------------------------------------------------------------------- draw

@@ -12,10 +12,10 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
-import time
+import sys
 from dataclasses import dataclass
 
-from toolchain.render.backends import RendererUnavailable, clear_params, output_path
+from toolchain.render.backends import RendererUnavailable, clear_op, serve
 from toolchain.render.backends import _gl
 
 NAME = "osmesa"
@@ -125,46 +125,29 @@ def _info(c: GLContext, init_ms: float) -> dict:
     return {"renderer": NAME, **_gl.gl_info(c.ctx), "library": c.library, "init_ms": round(init_ms, 3)}
 
 
+def _release(c: GLContext) -> None:
+    c.destroy()
+
+
 def probe() -> dict:
-    t0 = time.perf_counter()
-    c = _create_context()
-    ms = (time.perf_counter() - t0) * 1000.0
-    try:
-        return _info(c, ms)
-    finally:
-        c.destroy()
+    return render({"op": "probe"})
 
 
 def render(request: dict) -> dict:
-    op = request.get("op", "probe")
-    if op == "probe":
-        return probe()
-    if op == "clear":
-        from toolchain.render.compare import write_png
-        w, h, clear = clear_params(request)
-        out = output_path(request, NAME, "clear")
-        t0 = time.perf_counter()
-        c = _create_context()
-        init_ms = (time.perf_counter() - t0) * 1000.0
-        try:
-            t1 = time.perf_counter()
-            fbo = _create_target(c.ctx, w, h)
-            fbo.clear(*clear, depth=1.0)
-            img = _readback(fbo, w, h)
-            render_ms = (time.perf_counter() - t1) * 1000.0
-            write_png(out, img)
-            return {**_info(c, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}
-        finally:
-            c.destroy()
-    if op == "draw":
-        from toolchain.render.backends._draw import load_job
-        job = load_job(request, NAME, "gl", TARGETS)
-        t0 = time.perf_counter()
-        c = _create_context()
-        init_ms = (time.perf_counter() - t0) * 1000.0
-        try:
-            info = _info(c, init_ms)
-            return _gl.draw(c.ctx, job, info, init_ms)
-        finally:
-            c.destroy()
-    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear, draw)")
+    return serve(request, sys.modules[__name__])
+
+
+def _clear_image(c: GLContext, w: int, h: int, clear):
+    fbo = _create_target(c.ctx, w, h)
+    fbo.clear(*clear, depth=1.0)
+    return _readback(fbo, w, h)
+
+
+def _op_clear(c: GLContext, request: dict, init_ms: float) -> dict:
+    return clear_op(sys.modules[__name__], c, request, init_ms, _clear_image)
+
+
+def _op_draw(c: GLContext, request: dict, init_ms: float) -> dict:
+    from toolchain.render.backends._draw import load_job
+    job = load_job(request, NAME, "gl", TARGETS)
+    return _gl.draw(c.ctx, job, _info(c, init_ms), init_ms)

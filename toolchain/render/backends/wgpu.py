@@ -14,12 +14,12 @@ annotations` plus absolute imports mean `import wgpu` below is the wgpu-py packa
 from __future__ import annotations
 
 import os
-import time
+import sys
 from dataclasses import dataclass
 
 import numpy as np
 
-from toolchain.render.backends import RendererUnavailable, clear_params, output_path, use_lavapipe_icd
+from toolchain.render.backends import RendererUnavailable, clear_op, serve, use_lavapipe_icd
 
 NAME = "wgpu"
 TARGETS = ("wgsl", "wgsl-wgpu")
@@ -145,51 +145,33 @@ def _info(c: WgpuContext, init_ms: float) -> dict:
             "init_ms": round(init_ms, 3)}
 
 
+def _release(c: WgpuContext) -> None:
+    c.destroy()
+
+
 def probe() -> dict:
-    t0 = time.perf_counter()
-    c = _create_context()
-    ms = (time.perf_counter() - t0) * 1000.0
-    try:
-        return _info(c, ms)
-    finally:
-        c.destroy()
+    return render({"op": "probe"})
 
 
 def render(request: dict) -> dict:
-    op = request.get("op", "probe")
-    if op == "probe":
-        return probe()
-    if op == "clear":
-        from toolchain.render.compare import write_png
-        w, h, clear = clear_params(request)
-        out = output_path(request, NAME, "clear")
-        t0 = time.perf_counter()
-        c = _create_context()
-        init_ms = (time.perf_counter() - t0) * 1000.0
-        try:
-            t1 = time.perf_counter()
-            target = _create_target(c, w, h)
-            enc = c.device.create_command_encoder()
-            rp = begin_render_pass(c, enc, target, clear)
-            rp.end()
-            c.device.queue.submit([enc.finish()])
-            img = _readback(c, target)
-            render_ms = (time.perf_counter() - t1) * 1000.0
-            write_png(out, img)
-            return {**_info(c, init_ms), "image": out, "width": w, "height": h, "render_ms": round(render_ms, 3)}
-        finally:
-            c.destroy()
-    if op == "draw":
-        from toolchain.render.backends._draw import load_job
-        job = load_job(request, NAME, "webgpu", TARGETS)
-        t0 = time.perf_counter()
-        c = _create_context()
-        init_ms = (time.perf_counter() - t0) * 1000.0
-        try:
-            return _draw(c, job, init_ms)
-        finally:
-            c.destroy()
-    raise ValueError(f"renderer {NAME}: unsupported op {op!r} (supported: probe, clear, draw)")
+    return serve(request, sys.modules[__name__])
+
+
+def _clear_image(c: WgpuContext, w: int, h: int, clear):
+    target = _create_target(c, w, h)
+    enc = c.device.create_command_encoder()
+    begin_render_pass(c, enc, target, clear).end()
+    c.device.queue.submit([enc.finish()])
+    return _readback(c, target)
+
+
+def _op_clear(c: WgpuContext, request: dict, init_ms: float) -> dict:
+    return clear_op(sys.modules[__name__], c, request, init_ms, _clear_image)
+
+
+def _op_draw(c: WgpuContext, request: dict, init_ms: float) -> dict:
+    from toolchain.render.backends._draw import load_job
+    return _draw(c, load_job(request, NAME, "webgpu", TARGETS), init_ms)
 
 
 # --------------------------------------------------------------------------- draw
