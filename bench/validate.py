@@ -44,6 +44,7 @@ def main() -> None:
         print(f"{key:<18} {c.init_ms:8.1f} {c.pipeline_ms:12.1f} {frame:15.2f} {gmax:11d} {gflip:12.5f} "
               f"{cflip:11.5f} {c.device}")
     print(f"cells: {sum(c.status == 'pass' for c in report.cells)}/{len(report.cells)} pass")
+    report.cleanup()
 
     walls = []
     env = dict(os.environ, PYTHONPATH=str(ROOT))

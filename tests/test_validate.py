@@ -59,8 +59,8 @@ def test_goldens_show_the_lit_orange_cube_moving_up():
         assert centroids[0][0] - centroids[1][0] > 5 and centroids[1][0] - centroids[2][0] > 5, centroids
 
 
-def test_untouched_cube_passes_on_every_renderer(artifacts):
-    report = validate(str(artifacts), golden_dir=str(GOLDEN))
+def test_untouched_cube_passes_on_every_renderer(artifacts, tmp_path):
+    report = validate(str(artifacts), golden_dir=str(GOLDEN), out_dir=str(tmp_path / "rep"))
     cells = {f"{c.renderer}/{c.target}" for c in report.cells}
     assert cells == ALL_CELLS
     assert [c.status for c in report.cells] == ["pass"] * 21, [(c.name, c.reasons) for c in report.cells]
@@ -197,6 +197,7 @@ def test_thresholds_come_from_the_target_profiles(tmp_path):
 def test_crashing_or_hanging_renderer_is_reported_and_others_run(artifacts, fault, status, monkeypatch):
     monkeypatch.setenv("PRISM_FAULT_INJECT", f"osmesa:{fault}")
     report = validate(str(artifacts), golden_dir=str(GOLDEN), renderers=["osmesa", "lavapipe"], timeout=8)
+    report.cleanup()
     by = {}
     for c in report.cells:
         by.setdefault(c.renderer, set()).add(c.status)

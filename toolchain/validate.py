@@ -65,6 +65,13 @@ class Report:
     updated: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     compile_ms: float = 0.0
+    work_dir: str = ""
+    temporary: bool = False  # work_dir was made for this run (no out_dir): cleanup() removes it
+
+    def cleanup(self) -> None:
+        """Remove a temporary work directory (images, heatmaps) once the report has been used."""
+        if self.temporary and self.work_dir:
+            shutil.rmtree(self.work_dir, ignore_errors=True)
 
     @property
     def passed(self) -> bool:
@@ -129,8 +136,26 @@ def validate(source: str, *, renderers: list[str] | None = None, scene: str | No
              frames: list[float] | None = None, out_dir: str | None = None, update_golden: bool = False,
              golden_dir: str | None = None, targets: list[str] | None = None, jobs: int = 2,
              timeout: float = 120.0) -> Report:
-    """Compile (unless `source` is an artifact directory), render every cell, compare, judge."""
+    """Compile (unless `source` is an artifact directory), render every cell, compare, judge.
+    Without `out_dir` the images live in a temporary directory: call `Report.cleanup()` when done."""
+    keep = out_dir is not None
+    work = Path(out_dir) if keep else Path(tempfile.mkdtemp(prefix="prism-validate-"))
+    work.mkdir(parents=True, exist_ok=True)
+    try:
+        return _validate(source, work, keep, renderers=renderers, scene=scene, frames=frames,
+                         update_golden=update_golden, golden_dir=golden_dir, targets=targets, jobs=jobs,
+                         timeout=timeout)
+    except BaseException:
+        if not keep:
+            shutil.rmtree(work, ignore_errors=True)
+        raise
+
+
+def _validate(source: str, work: Path, keep: bool, *, renderers, scene, frames, update_golden, golden_dir,
+              targets, jobs, timeout) -> Report:
     from .render.compare import compare as _compare, heatmap, judge, read_png
+    from .render.runner import run_renderer
+    from .render.scene import load_scene
 
     memo: dict = {}
 
@@ -142,12 +167,7 @@ def validate(source: str, *, renderers: list[str] | None = None, scene: str | No
         if key not in memo:
             memo[key] = _compare(a, b, **kw)
         return memo[key]
-    from .render.runner import run_renderer
-    from .render.scene import load_scene
 
-    keep = out_dir is not None
-    work = Path(out_dir) if keep else Path(tempfile.mkdtemp(prefix="prism-validate-"))
-    work.mkdir(parents=True, exist_ok=True)
     art, manifest, compile_ms = _artifacts(source, work, targets)
     scene_file = _scene_path(scene, manifest, source)
     sc = load_scene(scene_file)
@@ -161,7 +181,7 @@ def validate(source: str, *, renderers: list[str] | None = None, scene: str | No
     images_dir = work / "images"
     images_dir.mkdir(exist_ok=True)
     report = Report(source=str(source), program=program, scene=scene_file, artifacts=str(art), cells=[],
-                    golden_dir=str(golden), compile_ms=compile_ms)
+                    golden_dir=str(golden), compile_ms=compile_ms, work_dir=str(work), temporary=not keep)
 
     jobs_list = []
     for r in renderers or RENDERERS:

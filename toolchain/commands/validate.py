@@ -37,6 +37,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"{report.scene}:0:0: warning: {w}", file=sys.stderr)
     for line in report.updated:
         print(f"golden {line}")
+    report.cleanup()
     if args.update_golden:
         return 0
     return 0 if report.passed else 1
