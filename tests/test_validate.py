@@ -205,3 +205,10 @@ def test_crashing_or_hanging_renderer_is_reported_and_others_run(artifacts, faul
     assert not report.passed
     osm = next(c for c in report.cells if c.renderer == "osmesa")
     assert osm.reasons and (("SIGABRT" in " ".join(osm.reasons)) if fault == "abort" else True)
+
+
+def test_validate_artifact_directory_from_another_directory(artifacts, tmp_path):
+    # The manifest records the source's absolute path: scene and goldens are found from any cwd.
+    r = prism("validate", artifacts, "--renderers", "lavapipe", cwd=tmp_path, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "3/3 cells pass" in r.stdout and "no golden" not in r.stdout

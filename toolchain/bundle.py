@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -61,7 +62,8 @@ class Bundle:
                             for t, stages in p.outputs.items()},
                 "descriptors": {api: f"{name}/pipeline.{api}.json" for api in p.descriptors},
             }
-        return {"schema": MANIFEST_SCHEMA, "source": self.source, "module": self.module,
+        return {"schema": MANIFEST_SCHEMA, "source": self.source,
+                "source_path": os.path.abspath(self.source), "module": self.module,
                 "options": self.options, "versions": self.versions, "dependencies": self.dependencies,
                 "programs": progs}
 

@@ -112,7 +112,7 @@ def _artifacts(source: str, out_dir: Path, targets) -> tuple[Path, dict, float]:
 def _scene_path(scene: str | None, manifest: dict, source: str) -> str:
     if scene:
         return scene
-    origin = Path(manifest["source"])
+    origin = Path(manifest.get("source_path") or manifest["source"])
     candidates = [origin.with_suffix(".scene.toml"), Path(source).with_suffix(".scene.toml")]
     for c in candidates:
         if c.exists():
@@ -123,7 +123,7 @@ def _scene_path(scene: str | None, manifest: dict, source: str) -> str:
 
 def default_golden_dir(manifest: dict, program: str) -> Path:
     """Goldens live beside the source: `<source dir>/golden/<module>/<program>/`."""
-    return Path(manifest["source"]).parent / "golden" / manifest["module"] / program
+    return Path(manifest.get("source_path") or manifest["source"]).parent / "golden" / manifest["module"] / program
 
 
 def _thresholds(target: str, tier: str) -> dict:
