@@ -397,3 +397,26 @@ void main() { c = vec4(params.tint * params.weights[2] * params.k, 1.0); }
     _fails(r, src, 6, "uniform block 'Params' member 'tint' is at offset 16 in wgsl but 64 in SPIR-V")
     assert not (tmp_path / "o").exists()
     assert prism("compile", src, "--targets", "spirv,glsl330,msl", "-o", tmp_path / "o").returncode == 0
+
+
+def test_parallel_glsl_checker_reports_what_the_inline_check_would():
+    from toolchain import targets as targets_mod
+    from toolchain.errors import PrismError
+    from toolchain.glsl_check import Checker
+
+    bundle = toolchain.compile(str(CUBE), targets=["glsl330", "essl300", "wgsl"])
+    checker = Checker(targets_mod.resolve(["glsl330", "essl300", "wgsl"]))
+    assert checker.dialects == [(300, True), (330, False)]
+    try:
+        checker.check(bundle, str(CUBE))  # the real outputs pass
+    finally:
+        checker.close()
+    bundle.programs["cube"].outputs["essl300"]["fragment"].code += "\nthis is not glsl;\n"
+    checker = Checker(targets_mod.resolve(["essl300"]))
+    try:
+        with pytest.raises(PrismError) as ei:
+            checker.check(bundle, str(CUBE))
+    finally:
+        checker.close()
+    d = ei.value.diagnostics[0]
+    assert d.file.endswith("cube.glsl") and "glslang rejected the emitted essl300 fragment code" in d.message

@@ -28,10 +28,22 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False):
     """Compile (in a worker process when `isolate`) and return the Bundle."""
     if not isolate:
         return _compile_job(list(sources), options)
+    import dataclasses
+
+    from . import targets as targets_mod
+    from .glsl_check import Checker
     from .pool import run_jobs
 
-    result = next(run_jobs(_compile_job, [(tuple(sources), (list(sources), options))], workers=1,
-                           describe=lambda key: ", ".join(key)))
+    # The GLSL re-parse runs in a second process, warmed while the compile worker runs.
+    checker = Checker(targets_mod.resolve(options.targets))
+    try:
+        deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
+        result = next(run_jobs(_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
+                               describe=lambda key: ", ".join(key)))
+        if result.status == "ok":
+            checker.check(result.value, sources[0])
+    finally:
+        checker.close()
     if result.status == "ok":
         return result.value
     if result.status == "error":

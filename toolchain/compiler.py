@@ -47,6 +47,9 @@ class CompileOptions:
     vulkan_version: str = "1.1"
     msl_version: str = "2.1"
     msl_ios: bool = False
+    # The glslang re-parse of GLSL outputs is left to the caller (toolchain.glsl_check runs it in a
+    # parallel process); it does not change any output, so it is not part of as_dict().
+    defer_glsl_checks: bool = False
 
     def as_dict(self) -> dict:
         return {"targets": self.targets, "optimize": self.optimize, "defines": dict(self.defines),

@@ -24,10 +24,20 @@ def emit(req: EmitRequest) -> Emitted:
         fixup_clipspace=req.fixup["z"] == "to_minus_one_one" or "fixup_clipspace" in user,
         flip_vert_y=req.fixup["flip_y"] or "flip_vert_y" in user,
         units=units(req.program))
-    problem = native().glsl_check(code, req.stage)
-    if problem:
-        raise RuntimeError(f"glslang rejected the emitted {req.target.name} {req.stage} code: {problem.strip()}")
+    if not getattr(req.options, "defer_glsl_checks", False):
+        problem = native().glsl_check(code, req.stage)
+        if problem:
+            raise RuntimeError(rejected(req.target.name, req.stage, problem))
     return Emitted(code=code, entry="main")
+
+
+def rejected(target: str, stage: str, problem: str) -> str:
+    return f"glslang rejected the emitted {target} {stage} code: {problem.strip()}"
+
+
+def dialect(target) -> tuple[int, bool]:
+    """(version, es) of a target this emitter serves."""
+    return int(target.options["version"]), bool(target.options.get("es", False))
 
 
 def binding_table(program: dict, target) -> dict:
