@@ -305,8 +305,8 @@ def test_bad_arguments_are_diagnostics(corpus, tmp_path):
 def test_matrix_report_includes_the_precision_probes(tmp_path):
     src = tmp_path / "src"
     src.mkdir()
-    shutil.copy(SHADERS / "hard" / "cube_far.glsl", src)
-    shutil.copy(SHADERS / "hard" / "cube_far.scene.toml", src)
+    shutil.copy(SHADERS / "hard" / "depth_coplanar.glsl", src)
+    shutil.copy(SHADERS / "hard" / "depth_coplanar.scene.toml", src)
     out = tmp_path / "rep"
     r = prism("matrix", src, "--renderers", "lavapipe", "--targets", "spirv", "-o", out, "--precision",
               "--no-expectations", "-q", timeout=600)

@@ -122,8 +122,10 @@ def _scene_path(scene: str | None, manifest: dict, source: str) -> str:
 
 
 def default_golden_dir(manifest: dict, program: str) -> Path:
-    """Goldens live beside the source: `<source dir>/golden/<module>/<program>/`."""
-    return Path(manifest.get("source_path") or manifest["source"]).parent / "golden" / manifest["module"] / program
+    """Goldens live beside the source: `<source dir>/golden/<source stem>/<program>/` (by file, not
+    @module: several sources may share a module, e.g. scene variants including one shader)."""
+    src = Path(manifest.get("source_path") or manifest["source"])
+    return src.parent / "golden" / src.name.split(".")[0] / program
 
 
 def _thresholds(target: str, tier: str) -> dict:

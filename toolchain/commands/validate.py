@@ -16,7 +16,7 @@ def register(sub) -> None:
     p.add_argument("--scene", help="scene TOML (default: SOURCE with .scene.toml)")
     p.add_argument("--frames", help="comma-separated timer values (default: the scene's)")
     p.add_argument("-o", "--output", help="report directory (images, heatmaps, report.json)")
-    p.add_argument("--golden-dir", help="golden images (default: <source dir>/golden/<module>/<program>/)")
+    p.add_argument("--golden-dir", help="golden images (default: <source dir>/golden/<source stem>/<program>/)")
     p.add_argument("--update-golden", action="store_true", help="bless the rendered images as goldens")
     p.add_argument("--jobs", type=int, default=2, help="renderer processes at once (default 2)")
     p.add_argument("--timeout", type=float, default=120.0, help="seconds per renderer process")

@@ -1,7 +1,7 @@
 """The two image tiers of `prism validate`, over matrix cells.
 
 - golden tier (per cell, in the run that rendered it): the image against
-  `<source dir>/golden/<module>/<program>/<renderer>-<target>-f<i>.png`, exact or ±1/255;
+  `<source dir>/golden/<source stem>/<program>/<renderer>-<target>-f<i>.png`, exact or ±1/255;
 - cross tier (per shader × program × frame, over every cell of the report — again after a merge):
   every image against the frame's consensus image (FLIP, CTS position-tolerant compare).
 

@@ -31,7 +31,7 @@ RES = 96
 def _cube_scene(offset: float = 0.0, s: float = 1.0) -> str:
     o = offset / np.sqrt(3.0)
     v = lambda *xs: "[" + ", ".join(repr(float(x)) for x in xs) + "]"   # noqa: E731
-    return f'''program = "cube_far"
+    return f'''program = "cube"
 resolution = [{RES}, {RES}]
 clear = [1.0, 1.0, 0.8, 1.0]
 frames = [0.0]
