@@ -446,3 +446,18 @@ class Timer:
         out = (t - self.t0) * 1000.0
         self.t0 = t
         return out
+
+
+def run_frames(job: "DrawJob", frame, tm: "Timer") -> tuple[float, list[float], list[str]]:
+    """Draw every frame of `job` with `frame(t) -> image`: one warm-up draw first (drivers finish
+    compiling shader variants at the first draw, so it counts as pipeline creation), then each frame
+    timed (draw + readback) and saved. Returns (pipeline_ms, frames_ms, image paths)."""
+    frame(job.frames[0] if job.frames else 0.0)
+    pipeline_ms = tm.ms()
+    images, frames_ms = [], []
+    for i, t in enumerate(job.frames):
+        tm.ms()
+        img = frame(t)
+        frames_ms.append(tm.ms())
+        images.append(job.save_frame(i, img))
+    return pipeline_ms, frames_ms, images

@@ -44,7 +44,7 @@ def draw(ctx, job, info: dict, init_ms: float) -> dict:
     import moderngl
 
     from toolchain import descriptors
-    from toolchain.render.backends._draw import Timer, layout_from_gl
+    from toolchain.render.backends._draw import Timer, layout_from_gl, run_frames
     desc = job.descriptor
     fb = desc.get("framebuffer", {})
     cfmt = fb.get("colorFormats", ["GL_RGBA8"])
@@ -113,16 +113,7 @@ def draw(ctx, job, info: dict, init_ms: float) -> dict:
         vao.render(mode=st["mode"], vertices=job.vertex_count, instances=job.instance_count)
         return readback_float(fbo, w, h, ncomp) if floats else readback(fbo, w, h)
 
-    # Mesa compiles the shader variants at the first draw: one warm-up draw belongs to pipeline creation
-    frame(job.frames[0] if job.frames else 0.0)
-    pipeline_ms = tm.ms()
-
-    images, frames_ms = [], []
-    for i, t in enumerate(job.frames):
-        tm.ms()
-        img = frame(t)
-        frames_ms.append(tm.ms())
-        images.append(job.save_frame(i, img))
+    pipeline_ms, frames_ms, images = run_frames(job, frame, tm)
     for obj in [vao, prog, fbo, *vbos.values(), *(b for _n, _b, b in ubos), *(t for t, _u in textures)] + \
             ([ibo] if ibo else []):
         try:

@@ -344,7 +344,7 @@ def _upload_texture(ctx: VkContext, pixels: np.ndarray):
 def _draw(ctx: VkContext, job, init_ms: float) -> dict:
     """Render a `_draw.DrawJob` from the SPIR-V + pipeline.vulkan.json (via `descriptors.vulkan_create_infos`)."""
     from toolchain import descriptors
-    from toolchain.render.backends._draw import Timer, layout_from_vulkan
+    from toolchain.render.backends._draw import Timer, layout_from_vulkan, run_frames
 
     vk = ctx.vk
     dev = ctx.device
@@ -492,16 +492,7 @@ def _draw(ctx: VkContext, job, init_ms: float) -> dict:
         img = _readback(ctx, target)
         return img
 
-    # drivers finish compiling (and warm their copy paths) on the first draw: it counts as pipeline creation
-    frame(job.frames[0] if job.frames else 0.0)
-    pipeline_ms = tm.ms()
-
-    images, frames_ms = [], []
-    for i, t in enumerate(job.frames):
-        tm.ms()
-        img = frame(t)
-        frames_ms.append(tm.ms())
-        images.append(job.save_frame(i, img))
+    pipeline_ms, frames_ms, images = run_frames(job, frame, tm)
     del keep
     return job.result(_info(ctx, init_ms), init_ms, pipeline_ms, frames_ms, images,
                       pipeline_includes_warmup_draw=True)

@@ -178,7 +178,7 @@ def _op_draw(c: WgpuContext, request: dict, init_ms: float) -> dict:
 def _draw(c: WgpuContext, job, init_ms: float) -> dict:
     """Render a `_draw.DrawJob` from the WGSL + pipeline.webgpu.json (via `descriptors.wgpu_pipeline_kwargs`)."""
     from toolchain import descriptors
-    from toolchain.render.backends._draw import Timer, layout_from_webgpu
+    from toolchain.render.backends._draw import Timer, layout_from_webgpu, run_frames
 
     wgpu = c.wgpu
     dev = c.device
@@ -270,15 +270,6 @@ def _draw(c: WgpuContext, job, init_ms: float) -> dict:
         img = _readback_float(c, target) if floats else _readback(c, target)
         return img
 
-    # drivers finish compiling (and warm their copy paths) on the first draw: it counts as pipeline creation
-    frame(job.frames[0] if job.frames else 0.0)
-    pipeline_ms = tm.ms()
-
-    images, frames_ms = [], []
-    for i, t in enumerate(job.frames):
-        tm.ms()
-        img = frame(t)
-        frames_ms.append(tm.ms())
-        images.append(job.save_frame(i, img))
+    pipeline_ms, frames_ms, images = run_frames(job, frame, tm)
     return job.result(_info(c, init_ms), init_ms, pipeline_ms, frames_ms, images,
                       pipeline_includes_warmup_draw=True)
