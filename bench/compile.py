@@ -2,9 +2,10 @@
 
     python bench/compile.py [--programs 120] [--jobs 2] [--repeat 7]
 
-1. The cube, process start included: `prism compile shaders/cube.glsl` (median of --repeat runs)
-   against the same outputs made by glslangValidator -> spirv-val -> spirv-cross (glsl330, glsl450,
-   essl300, msl) -> naga (wgsl), one process per tool invocation.
+1. The cube, process start included: `prism compile shaders/cube.glsl` (median of --repeat runs),
+   cold (no compile server) and answered by the warm compile server (toolchain/daemon.py), against
+   the same outputs made by glslangValidator -> spirv-val -> spirv-cross (glsl330, glsl450, essl300,
+   msl) -> naga (wgsl), one process per tool invocation.
 2. A batch of >= 100 varied generated programs (lit loops, textures with combined and separate
    samplers, uniform arrays/structs, math chains, discard, integer attributes), compiled by Prism's
    worker pool and by the CLI chain, both with --jobs parallel workers. Stage sources for the CLI
@@ -136,13 +137,26 @@ def generate(n: int, out: Path) -> list[Path]:
 
 # ---- Prism ----------------------------------------------------------------------------------------
 
-def prism_cold(source: Path, out: Path, repeat: int) -> list[float]:
+def prism_command() -> list[str]:
+    """The installed `prism` launcher (what users run; ci/bootstrap writes it), else python -m."""
+    import sysconfig
+
+    launcher = Path(sysconfig.get_paths()["scripts"]) / "prism"
+    return [str(launcher)] if launcher.exists() else [sys.executable, "-m", "toolchain.cli"]
+
+
+def prism_cube(source: Path, out: Path, repeat: int, *, server: bool) -> list[float]:
+    """Wall ms of whole `prism compile` processes: without the warm server (PRISM_NO_DAEMON=1: a cold
+    interpreter, imports and glslang tables every time) or answered by it (started by a first call)."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT), PRISM_NO_DAEMON="0" if server else "1")
+    cmd = prism_command() + ["compile", str(source), "-o", str(out), "-q"]
+    if server:
+        subprocess.run(cmd, env=env, capture_output=True)  # cold: compiles, then leaves a server
+        time.sleep(2.0)  # let it warm up
     times = []
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
     for _ in range(repeat):
         t = time.perf_counter()
-        r = subprocess.run([sys.executable, "-m", "toolchain.cli", "compile", str(source), "-o", str(out), "-q"],
-                           env=env, capture_output=True, text=True)
+        r = subprocess.run(cmd, env=env, capture_output=True, text=True)
         times.append((time.perf_counter() - t) * 1000)
         if r.returncode:
             raise SystemExit(r.stderr)
@@ -229,9 +243,14 @@ def main() -> None:
         sources = generate(args.programs, tmp / "src")
         cube = ROOT / "shaders" / "cube.glsl"
 
-        cold = prism_cold(cube, tmp / "cube-out", args.repeat)
-        print(f"cube, one `prism compile` process (start included), {args.repeat} runs: "
-              f"median {statistics.median(cold):.0f} ms (min {min(cold):.0f}, max {max(cold):.0f})")
+        cold = prism_cube(cube, tmp / "cube-out", args.repeat, server=False)
+        warm = prism_cube(cube, tmp / "cube-out", args.repeat, server=True)
+        print(f"cube, one `{' '.join(Path(c).name for c in prism_command())} compile` process (start included), "
+              f"{args.repeat} runs:")
+        print(f"  no server (PRISM_NO_DAEMON=1):        median {statistics.median(cold):.0f} ms "
+              f"(min {min(cold):.0f}, max {max(cold):.0f})")
+        print(f"  answered by the warm compile server:  median {statistics.median(warm):.0f} ms "
+              f"(min {min(warm):.0f}, max {max(warm):.0f})")
         if have_cli:
             cube_progs = extract_stages([cube], tmp / "cli")
             cli_cube = []
@@ -239,8 +258,9 @@ def main() -> None:
                 t = time.perf_counter()
                 cli_chain(cube_progs[0][1])
                 cli_cube.append((time.perf_counter() - t) * 1000)
-            print(f"cube, stock CLI chain (14 processes):              median {statistics.median(cli_cube):.0f} ms"
-                  f"  -> Prism is {statistics.median(cli_cube) / statistics.median(cold):.1f}x faster")
+            print(f"  stock CLI chain (14 processes):       median {statistics.median(cli_cube):.0f} ms"
+                  f"  -> ratio CLI / prism: {statistics.median(cli_cube) / statistics.median(cold):.2f}x cold, "
+                  f"{statistics.median(cli_cube) / statistics.median(warm):.2f}x with the server")
 
         n = len(sources)
         wall, ok, fails = prism_batch(sources, tmp / "prism-out", args.jobs)

@@ -16,6 +16,7 @@ def prism(*args: str, cwd: str | Path | None = None, timeout: float = 120, env: 
     """Run `python -m toolchain.cli ARGS` and return the CompletedProcess (text mode)."""
     full_env = dict(os.environ)
     full_env["PYTHONPATH"] = str(ROOT) + os.pathsep + full_env.get("PYTHONPATH", "")
+    full_env.setdefault("PRISM_NO_DAEMON", "1")  # tests compile in-process unless they test the server
     if env:
         full_env.update(env)
     return subprocess.run([sys.executable, "-m", "toolchain.cli", *map(str, args)], cwd=cwd or ROOT,

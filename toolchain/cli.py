@@ -53,9 +53,25 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+_site_done = False
+
+
+def ensure_site() -> None:
+    """The `prism` launcher starts Python without `site` (-S) so that a compile answered by the warm
+    server pays no site-packages start-up; everything else turns site-packages on here first."""
+    global _site_done
+    if sys.flags.no_site and not _site_done:
+        import site
+
+        site.main()
+        _site_done = True
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command != "compile":
+        ensure_site()
     if not args.command:
         parser.print_help()
         return 2

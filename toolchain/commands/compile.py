@@ -30,6 +30,8 @@ def register(sub) -> None:
                    help="uniform-struct code from reflection: python (OUT/MODULE_uniforms.py: numpy dtype + "
                         "ctypes.Structure), c (OUT/MODULE_uniforms.h with static asserts); comma-separated")
     p.add_argument("-q", "--quiet", action="store_true")
+    p.add_argument("--no-daemon", action="store_true",
+                   help="compile in this process only; start no warm compile server (also PRISM_NO_DAEMON=1)")
     p.set_defaults(run=run)
 
 
@@ -43,18 +45,39 @@ def parse_defines(items: list[str]) -> dict[str, str]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..build_one import compile_to_dir
-    from ..compiler import CompileOptions
+    import os
 
-    options = CompileOptions(
-        targets=args.targets.split(",") if args.targets else None, optimize=args.optimize,
-        defines=parse_defines(args.defines), include_dirs=args.include_dirs,
-        spirv_version=args.spirv_version, vulkan_version=args.vulkan_version,
-        msl_version=args.msl_version, msl_ios=args.msl_ios)
+    from .. import daemon
+
+    options = dict(targets=args.targets.split(",") if args.targets else None, optimize=args.optimize,
+                   defines=parse_defines(args.defines), include_dirs=args.include_dirs,
+                   spirv_version=args.spirv_version, vulkan_version=args.vulkan_version,
+                   msl_version=args.msl_version, msl_ios=args.msl_ios)
     sources = args.sources
     out = args.output or str(Path("build") / Path(sources[0]).stem)
-    summary = compile_to_dir(sources, out, options, depfile=args.depfile, isolate=True,
-                             codegen=[k.strip() for k in args.codegen.split(",") if k.strip()] if args.codegen else None)
+    codegen = [k.strip() for k in args.codegen.split(",") if k.strip()] if args.codegen else None
+    use_daemon = daemon.enabled() and not args.no_daemon
+    answer = daemon.request_compile({"sources": sources, "out": out, "options": options, "depfile": args.depfile,
+                                     "codegen": codegen, "cwd": os.getcwd()}) if use_daemon else None
+    if answer is None:  # no warm server: compile here (isolated), then leave one for the next call
+        from ..cli import ensure_site
+
+        ensure_site()
+        from ..build_one import compile_to_dir
+        from ..compiler import CompileOptions
+
+        summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=args.depfile, isolate=True,
+                                 codegen=codegen)
+        if use_daemon:
+            daemon.spawn()
+    elif answer["status"] == "ok":
+        summary = answer["summary"]
+    else:
+        from ..errors import Diagnostic, PrismError
+
+        if answer["status"] == "error":
+            raise PrismError([Diagnostic(**d) for d in answer["diagnostics"]])
+        raise PrismError(Diagnostic(sources[0], 0, 0, answer["message"]))
     if not args.quiet:
         print(summary, file=sys.stderr)
     return 0
