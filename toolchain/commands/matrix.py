@@ -93,7 +93,7 @@ def run(args: argparse.Namespace) -> int:
     report["expectations"] = str(exp_path) if exp_path else None
     if args.precision:
         report["precision"] = _precision(args, progress)
-    files = write_all(report, args.output)
+    write_all(report, args.output)
     cells = report["cells"]
     for c in cells:
         if c.unexpected == "pass":

@@ -5,7 +5,7 @@ each `Range` fills a slice of pixels. A cell of the report is lane x range x tar
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 

@@ -17,7 +17,6 @@ from pathlib import Path
 
 import numpy as np
 
-from toolchain.precision.probes import ROOT
 from toolchain.precision.run import RENDERER_TARGETS, compile_probe_files
 
 DISTANCES = [0.0, 1e2, 1e3, 1e4, 1e5, 1e6]

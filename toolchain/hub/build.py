@@ -1,0 +1,216 @@
+"""Building a program's SPIR-V hub: glslang per stage (diagnostics mapped onto the user's lines),
+sokol binding spaces -> set/binding, the combined image-sampler split (named, with slots), spirv-val,
+the optimizer, and program reflection (toolchain.hub.program).
+
+    build_hub(unit, program, defines, options) -> ({stage: SPIR-V bytes}, program reflection)
+"""
+from __future__ import annotations
+
+import re
+from typing import TYPE_CHECKING
+
+from .._native_loader import native
+from ..errors import Diagnostic, PrismError, error
+from ..front.model import ProgramSource, SourceUnit, StageSource
+from .optimize import optimize
+from .passes import Resource, classify_resources, remap_bindings, strip_unused_inputs
+from .lines import declaration_line, first_line
+from .program import reflect_program
+from .spaces import SAMPLER_BINDING_BASE, SPACE, SPACE_LIMIT
+from .spirv import Module, Op
+
+if TYPE_CHECKING:
+    from ..compiler import CompileOptions
+
+_GLSLANG_LINE = re.compile(r"^(ERROR|WARNING): (?:[^:]*):(\d+):(?:(\d+):)? (.*)$")
+_GLSLANG_NOISE = ("compilation terminated", "compilation errors", "No code generated", "linking")
+
+
+
+def _glslang(st: StageSource, defines: dict, options: CompileOptions) -> bytes:
+    try:
+        return native().glsl_to_spirv(st.glsl, st.stage, list(defines.items()),
+                                      options.vulkan_version, options.spirv_version)
+    except native().NativeError as exc:
+        raise PrismError(_glslang_diagnostics(str(exc), st)) from None
+
+
+def _glslang_diagnostics(log: str, st: StageSource) -> list[Diagnostic]:
+    out = []
+    for raw in log.splitlines():
+        m = _GLSLANG_LINE.match(raw.strip())
+        if not m:
+            continue
+        sev, line, col, msg = m.groups()
+        if any(n in msg for n in _GLSLANG_NOISE):
+            continue
+        file, oline = st.origin(int(line))
+        out.append(Diagnostic(file, oline, int(col or 1), _tidy(msg), "error" if sev == "ERROR" else "warning"))
+    if not any(d.severity == "error" for d in out):
+        first = next((ln for ln in log.splitlines() if ln.strip()), "glslang failed")
+        out.append(Diagnostic(st.file, first_line(st), 1, _tidy(first.replace("ERROR: ", ""))))
+    return out
+
+
+def _tidy(msg: str) -> str:
+    msg = re.sub(r"\s+:\s+", ": ", msg.strip())
+    return re.sub(r"^'': ", "", msg).strip()
+
+
+
+def _wgsl_hub(unit: SourceUnit, prog: ProgramSource, options: CompileOptions) -> dict[str, bytes]:
+    out = {}
+    for stage, st in prog.stages.items():
+        try:
+            out[stage] = native().wgsl_to_spirv(unit.wgsl, stage, st.name, options.spirv_version)
+        except native().NativeError as exc:
+            m = re.match(r"(\d+):(\d+): (.*)", str(exc), re.S)
+            line, col, msg = (int(m.group(1)), int(m.group(2)), m.group(3)) if m else (1, 1, str(exc))
+            raise error(unit.path, max(line, 1), max(col, 1), msg.strip().splitlines()[0]) from None
+    return out
+
+
+def build_hub(unit: SourceUnit, prog: ProgramSource, defines: dict, options: CompileOptions):
+    if unit.kind == "wgsl":
+        spv = _wgsl_hub(unit, prog, options)
+    else:
+        spv = {stage: _glslang(st, defines, options) for stage, st in prog.stages.items()}
+    mods = {stage: Module.from_bytes(b) for stage, b in spv.items()}
+    if "vertex" in mods:
+        strip_unused_inputs(mods["vertex"])  # attributes never read are in no target and no layout
+    resources = {stage: classify_resources(m) for stage, m in mods.items()}
+    slots = _assign_slots(unit, prog, resources)
+    if unit.kind == "annotated":
+        for stage, mod in mods.items():
+            remap_bindings(mod, {r.var_id: _hub_binding(r.kind, slots[(SPACE[r.kind], r.name)])
+                                 for r in resources[stage]})
+    pairs = _split_combined(unit, prog, mods, resources, slots, options)
+    hub = {}
+    for stage, mod in mods.items():
+        data = mod.to_bytes()
+        problem = native().spirv_validate(data, "vulkan" + options.vulkan_version)
+        if problem:
+            st = prog.stages[stage]
+            raise error(st.file, first_line(st), 1, f"internal error: spirv-val rejected the hub SPIR-V of "
+                                                       f"{stage} stage: {problem}")
+        hub[stage] = data
+    reflection = reflect_program(unit, prog, hub, slots, pairs)  # the layout as the source declares it
+    if options.optimize in ("O", "Os"):
+        hub = {stage: optimize(data, options.optimize, "vulkan" + options.vulkan_version)
+               for stage, data in hub.items()}
+    return hub, reflection
+
+
+def _hub_binding(kind: str, slot: int) -> tuple[int, int]:
+    if kind == "uniform_block":
+        return 0, slot
+    if kind == "sampler":
+        return 1, SAMPLER_BINDING_BASE + slot
+    return 1, slot
+
+
+def _assign_slots(unit: SourceUnit, prog: ProgramSource, resources: dict[str, list[Resource]]) -> dict:
+    """(space, name) -> slot. Annotated sources: the `layout(binding=N)` slot, checked per space;
+    other sources: the resource's index within its space, by (set, binding)."""
+    slots: dict[tuple[str, str], int] = {}
+    owner: dict[tuple[str, int], str] = {}
+    if unit.kind != "annotated":
+        seen = sorted({(SPACE[r.kind], r.set, r.binding, r.name) for rs in resources.values() for r in rs})
+        counters: dict[str, int] = {}
+        for space, _s, _b, name in seen:
+            if (space, name) not in slots:
+                slots[(space, name)] = counters.get(space, 0)
+                counters[space] = counters.get(space, 0) + 1
+        return slots
+    for stage, rs in resources.items():
+        st = prog.stages[stage]
+        for r in rs:
+            space = SPACE[r.kind]
+            key = (space, r.name)
+            if r.binding >= SPACE_LIMIT[space]:
+                f, ln = declaration_line(st, r.name)
+                raise error(f, ln, 1, f"binding {r.binding} of '{r.name}' is outside the {space} binding space "
+                                      f"0..{SPACE_LIMIT[space] - 1}")
+            if key in slots and slots[key] != r.binding:
+                f, ln = declaration_line(st, r.name)
+                raise error(f, ln, 1, f"'{r.name}' has binding {r.binding} here but {slots[key]} in another stage "
+                                      f"of program '{prog.name}'")
+            other = owner.get((space, r.binding))
+            if other is not None and other != r.name:
+                f, ln = declaration_line(st, r.name)
+                raise error(f, ln, 1, f"binding {r.binding} of '{r.name}' is already used by '{other}' "
+                                      f"in the {space} binding space of program '{prog.name}'")
+            slots[key] = r.binding
+            owner[(space, r.binding)] = r.name
+    return slots
+
+
+def _split_combined(unit, prog, mods: dict[str, Module], resources, slots, options) -> list[dict]:
+    """Split every combined image-sampler (SPIRV-Tools split-combined-image-sampler) and give the new
+    sampler a name (`TEX_smp`) and a slot of its own. Returns the texture/sampler pairs."""
+    combined = {r.name for rs in resources.values() for r in rs if r.kind == "combined"}
+    if not combined:
+        return _separate_pairs(mods, resources)
+    used_sampler_slots = {s for (space, _n), s in slots.items() if space == "sampler"}
+    sampler_slot: dict[str, int] = {}
+    for name in sorted(combined, key=lambda n: slots.get(("texture", n), 0)):
+        free = next(i for i in range(64) if i not in used_sampler_slots)
+        used_sampler_slots.add(free)
+        sampler_slot[name] = free
+    for stage in list(mods):
+        if not any(r.kind == "combined" for r in resources[stage]):
+            continue
+        data = native().spirv_run_passes(mods[stage].to_bytes(), ["--split-combined-image-sampler"],
+                                         "vulkan" + options.vulkan_version)
+        mod = Module.from_bytes(data)
+        rs = classify_resources(mod)
+        by_binding: dict[tuple[int, int], list[Resource]] = {}
+        for r in rs:
+            by_binding.setdefault((r.set, r.binding), []).append(r)
+        for group in by_binding.values():
+            images = [r for r in group if r.kind == "texture"]
+            samplers = [r for r in group if r.kind == "sampler"]
+            if len(images) == 1 and len(samplers) == 1:
+                tex, smp = images[0], samplers[0]
+                # The SPIRV-Tools pass names the parts NAME_image / NAME_sampler: keep the source name.
+                for original in combined:
+                    if tex.name in (original, f"{original}_image") or smp.name == f"{original}_sampler":
+                        tex.name = original
+                        break
+                smp_name = f"{tex.name}_smp"
+                mod.set_name(smp.var_id, smp_name)
+                mod.set_name(tex.var_id, tex.name)
+                slot = sampler_slot.get(tex.name, 0)
+                slots[("sampler", smp_name)] = slot
+                slots[("texture", tex.name)] = slots.pop(("texture", tex.name), tex.binding)
+                if unit.kind == "annotated":
+                    remap_bindings(mod, {smp.var_id: _hub_binding("sampler", slot)})
+                else:
+                    top = max(r.binding for r in rs if r.set == smp.set)
+                    remap_bindings(mod, {smp.var_id: (smp.set, top + 1 + slot)})
+        mods[stage] = mod
+        resources[stage] = classify_resources(mod)
+    pairs = _separate_pairs(mods, resources)
+    for p in pairs:
+        if p["texture"] in combined and p["sampler"] == f"{p['texture']}_smp":
+            p["glsl_name"] = p["texture"]  # GLSL keeps the source's combined sampler name
+    return pairs
+
+
+def _separate_pairs(mods: dict[str, Module], resources) -> list[dict]:
+    """(texture, sampler) pairs combined by OpSampledImage, traced through loads and access chains."""
+    pairs: dict[tuple[str, str], set[str]] = {}
+    for stage, mod in mods.items():
+        names = {r.var_id: r.name for r in resources[stage]}
+        origin: dict[int, int] = {}
+        for ins in mod.instructions:
+            if ins.opcode in (Op.Load, Op.AccessChain, Op.InBoundsAccessChain):
+                base = ins.operands[2]
+                origin[ins.operands[1]] = origin.get(base, base)
+            elif ins.opcode == Op.SampledImage:
+                img = names.get(origin.get(ins.operands[2], ins.operands[2]))
+                smp = names.get(origin.get(ins.operands[3], ins.operands[3]))
+                if img and smp:
+                    pairs.setdefault((img, smp), set()).add(stage)
+    return [{"texture": t, "sampler": s, "glsl_name": f"{t}_{s}", "stages": sorted(st)}
+            for (t, s), st in sorted(pairs.items())]
