@@ -14,7 +14,7 @@ import pytest
 import toolchain
 from toolchain import descriptors as D
 from toolchain.errors import PrismError
-from toolchain.pipeline import attach_descriptors, check_mesh_attributes
+from toolchain.pipeline import check_mesh_attributes
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMAS = ROOT / "toolchain" / "schemas"
@@ -22,9 +22,7 @@ ALL_TARGETS = ["spirv", "wgsl", "msl", "glsl330", "glsl450", "essl300"]
 
 
 def compiled(path, targets=ALL_TARGETS):
-    bundle = toolchain.compile(str(path), targets=targets)
-    attach_descriptors(bundle)
-    return bundle
+    return toolchain.compile(str(path), targets=targets)  # compile() attaches the descriptors
 
 
 def schema(name: str) -> dict:
