@@ -6,7 +6,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from .errors import Diagnostic, PrismError
+from .errors import Diagnostic, InternalError, PrismError
 
 
 def compile_job(sources: list[str], options) -> object:
@@ -44,7 +44,7 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False):
         file, line, col = result.where or (sources[0], 0, 0)
         raise PrismError(Diagnostic(file, line, col, result.value))
     first = result.value.splitlines()[0] if result.value else "unknown"
-    raise PrismError(Diagnostic(sources[0], 0, 0, first if "internal error" in first else
+    raise InternalError(Diagnostic(sources[0], 0, 0, first if "internal error" in first else
                                 f"internal error while compiling {sources[0]}: {first}"))
 
 
@@ -60,14 +60,14 @@ def depfile_text(target: str, dependencies) -> str:
     return " \\\n".join(lines) + "\n"
 
 
-def write_depfile(path: str, out_dir: str, bundle) -> None:
+def write_depfile(path: str, out_dir: str, bundle, *, target: str | None = None) -> None:
     """Make-format depfile: OUT/manifest.json (the target, spelled as `out_dir` was given, which is
-    how a build.ninja / CMake OUTPUT names it) depends on the source and everything it includes.
-    Dependencies are absolute paths (Ninja, Make and CMake's DEPFILE all accept them whatever the
-    working directory of the build tool)."""
+    how a build.ninja / CMake OUTPUT names it; `target` for a single output file) depends on the source
+    and everything it includes. Dependencies are absolute paths (Ninja, Make and CMake's DEPFILE all
+    accept them whatever the working directory of the build tool)."""
     from .atomic import write_file_atomic
 
-    target = os.path.join(out_dir, "manifest.json")
+    target = target or os.path.join(out_dir, "manifest.json")
     deps = [os.path.abspath(d) for d in bundle.dependencies]
     write_file_atomic(path, depfile_text(target, deps))
 
@@ -102,12 +102,22 @@ def write_files(out_dir: str, files: dict[str, bytes]) -> None:
             path.write_bytes(data)
 
 
-def check_outputs(out_dir: str, depfile: str | None) -> None:
-    """Refuse, before any work, an output Prism may not replace and a depfile that is not a file."""
+def check_outputs(out_dir: str, depfile: str | None, *, single_file: bool = False) -> None:
+    """Refuse, before any work, an output Prism may not replace and a depfile that is not a file
+    (`single_file`: `out_dir` is the one file `-o FILE` writes)."""
     from .atomic import check_replaceable
 
-    check_replaceable(out_dir)
-    if depfile:
+    if single_file:
+        if os.path.islink(out_dir) or (os.path.lexists(out_dir) and not os.path.isfile(out_dir)):
+            raise PrismError(Diagnostic(out_dir, 0, 0, f"output '{out_dir}' exists and is not a regular file"))
+        if depfile and os.path.abspath(depfile) == os.path.abspath(out_dir):
+            raise PrismError(Diagnostic(depfile, 0, 0, f"the depfile and the output are one file '{out_dir}'"))
+    else:
+        check_replaceable(out_dir)
+    if depfile and single_file:
+        if os.path.isdir(depfile) or (os.path.lexists(depfile) and not os.path.isfile(depfile)):
+            raise PrismError(Diagnostic(depfile, 0, 0, f"depfile '{depfile}' exists and is not a regular file"))
+    elif depfile:
         if os.path.isdir(depfile) or (os.path.lexists(depfile) and not os.path.isfile(depfile)):
             raise PrismError(Diagnostic(depfile, 0, 0, f"depfile '{depfile}' exists and is not a regular file"))
         out_abs, dep_abs = os.path.abspath(out_dir), os.path.abspath(depfile)
@@ -139,3 +149,31 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
     targets = sorted({t for p in bundle.programs.values() for t in p.outputs})
     return f"prism: {bundle.source}: {len(bundle.programs)} program(s), {n_files} stage files " \
            f"({', '.join(targets)}) -> {Path(out_dir)}"
+
+
+def compile_to_file(sources: list[str], out_file: str, options, *, depfile: str | None = None,
+                    isolate: bool = False) -> str:
+    """`prism compile … -o FILE.EXT`: the one stage of the one program, for the one target of `options`,
+    written to exactly `out_file` (atomically; no manifest or reflection). More than one program or
+    stage is refused (nothing written)."""
+    check_outputs(out_file, depfile, single_file=True)
+    bundle = compile_bundle(sources, options, isolate=isolate)
+    outputs = [o for p in bundle.programs.values() for stages in p.outputs.values() for o in stages.values()]
+    if len(outputs) != 1:
+        what = ", ".join(f"{p.name}: {'/'.join(next(iter(p.outputs.values()), {}))}" for p in bundle.programs.values())
+        raise PrismError(Diagnostic(bundle.source, 0, 0, f"-o {out_file} writes one file, but this source has "
+                                                         f"{len(outputs)} stage outputs ({what}): give -o a "
+                                                         f"directory, or compile one stage file"))
+    if getattr(options, "msl_check", False):
+        from .back.msl.check import check_bundle
+        check_bundle(bundle)
+    from .atomic import write_file_atomic
+
+    out = outputs[0]
+    try:
+        write_file_atomic(out_file, out.code)
+        if depfile:
+            write_depfile(depfile, out_file, bundle, target=out_file)
+    except OSError as exc:
+        raise PrismError(Diagnostic(str(out_file), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
+    return f"prism: {bundle.source}: {out.stage} stage ({out.target}, entry point {out.entry}) -> {out_file}"

@@ -21,13 +21,19 @@ def _json(obj) -> bytes:
     return (json.dumps(obj, separators=(",", ":")) + "\n").encode()
 
 
+def descriptor_file(program: str, api: str) -> str:
+    """Where a program's pipeline descriptor lies in the artifact directory: `PROGRAM.pipeline.API.json`
+    (beside its stage files `PROGRAM.STAGE[.TAG].EXT`; the manifest names every file)."""
+    return f"{program}.pipeline.{api}.json"
+
+
 @dataclass
 class StageOutput:
     target: str
     stage: str
     code: str | bytes
     entry: str
-    file: str  # path relative to the output directory
+    file: str  # path relative to the output directory (Target.file_name: PROGRAM.STAGE[.TAG].EXT)
 
 
 @dataclass
@@ -61,7 +67,7 @@ class Bundle:
             progs[name] = {
                 "targets": {t: {s: {"file": o.file, "entry": o.entry} for s, o in stages.items()}
                             for t, stages in p.outputs.items()},
-                "descriptors": {api: f"{name}/pipeline.{api}.json" for api in p.descriptors},
+                "descriptors": {api: descriptor_file(name, api) for api in p.descriptors},
             }
         return {"schema": MANIFEST_SCHEMA, "source": self.source,
                 "source_path": os.path.abspath(self.source), "module": self.module,
@@ -76,7 +82,7 @@ class Bundle:
                 for o in stages.values():
                     out[o.file] = o.code if isinstance(o.code, bytes) else o.code.encode()
             for api, desc in p.descriptors.items():
-                out[f"{name}/pipeline.{api}.json"] = _json(desc)
+                out[descriptor_file(name, api)] = _json(desc)
         out["reflection.json"] = _json(self.reflection())
         out["manifest.json"] = _json(self.manifest())
         return out

@@ -1,7 +1,9 @@
 """`prism` command line. Each subcommand is a module in `toolchain/commands/` exposing
 `register(subparsers)` and `run(args) -> int`; heavy modules are imported only inside `run`.
 
-Errors reach the user as `FILE:LINE:COL: error: message` (or msvc / json), exit status 1, no traceback."""
+Errors reach the user as `FILE:LINE:COL: error: message` (or msvc / json), exit status 1, no traceback.
+An unexpected exception is a bug in Prism, not in the user's shader: exit status 2, one line saying so,
+the traceback saved to a file (`PRISM_TRACEBACK=1` prints it instead)."""
 from __future__ import annotations
 
 import argparse
@@ -77,6 +79,9 @@ def main(argv: list[str] | None = None) -> int:
         return 1
 
 
+EXIT_INTERNAL = 2  # a crash of Prism itself (exit 1 is an error in the user's input)
+
+
 def _main(argv: list[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
@@ -85,17 +90,45 @@ def _main(argv: list[str] | None) -> int:
     if not args.command:
         parser.print_help()
         return 2
-    from .errors import PrismError
+    from .errors import Diagnostic, InternalError, PrismError, Reporter
 
-    errfmt = getattr(args, "errfmt", "gcc")
+    reporter = Reporter(getattr(args, "errfmt", "gcc"), getattr(args, "color", "auto"))
+    args.reporter = reporter
     try:
         return int(args.run(args) or 0)
     except PrismError as exc:
-        for d in exc.diagnostics:
-            print(d.format(errfmt), file=sys.stderr)
-        return 1
+        reporter.add(exc.diagnostics)
+        return EXIT_INTERNAL if isinstance(exc, InternalError) else 1
     except KeyboardInterrupt:
         return 130
+    except Exception as exc:  # noqa: BLE001 - a bug in Prism: say so, keep the traceback, exit 2
+        reporter.add([Diagnostic("", 0, 0, internal_error_message(exc, args.command))])
+        return EXIT_INTERNAL
+    finally:
+        reporter.close()
+
+
+def internal_error_message(exc: BaseException, command: str) -> str:
+    """`internal error (a bug in Prism, not in your shader): TYPE: MSG; traceback in FILE` — the
+    traceback goes to stderr instead with PRISM_TRACEBACK=1, and to a temporary file otherwise."""
+    import os
+    import tempfile
+    import traceback
+
+    text = "".join(traceback.format_exception(exc))
+    head = f"internal error in 'prism {command}' (a bug in Prism, not in your shader): " \
+           f"{type(exc).__name__}: {str(exc)[:300]}"
+    if os.environ.get("PRISM_TRACEBACK") == "1":
+        sys.stderr.write(text)
+        return head
+    try:
+        fd, path = tempfile.mkstemp(prefix="prism-traceback-", suffix=".txt")
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        where = f"traceback saved to {path}"
+    except OSError:
+        where = "traceback not saved"
+    return f"{head} ({where}; PRISM_TRACEBACK=1 prints it; please report it)"
 
 
 if __name__ == "__main__":

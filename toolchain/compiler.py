@@ -10,6 +10,7 @@ depfiles, generated structs).
 """
 from __future__ import annotations
 
+import os
 import re
 
 from . import _native_loader
@@ -20,6 +21,7 @@ from .bundle import Bundle, ProgramBundle, StageOutput
 from .errors import PrismError, error
 from .front import load_source
 from .front.model import ProgramSource, SourceUnit
+from .front.reading import STDIN, provide
 from .hub.build import build_hub
 from .hub.lines import declaration_line, first_line
 from .options import CompileOptions
@@ -35,15 +37,25 @@ _TARGET_MACRO = re.compile(r"\b(?:SOKOL|PRISM)_[A-Z0-9_]+\b")
 def compile_source(paths: str | list[str], options: CompileOptions | None = None) -> Bundle:
     """Compile one source (an annotated .glsl, a .wgsl, or one/two Vulkan stage files)."""
     options = options or CompileOptions()
+    if options.stdin is not None:
+        provide(STDIN, options.stdin)
     unit = load_source(paths if isinstance(paths, (list, tuple)) and len(paths) > 1 else
                        (paths[0] if isinstance(paths, (list, tuple)) else paths),
                        include_dirs=options.include_dirs, defines=options.defines,
-                       allow_include_outside=options.allow_include_outside)
+                       allow_include_outside=options.allow_include_outside, stage=options.stage)
     targets = targets_mod.resolve(options.targets)
-    programs = {p.name: _compile_program(unit, p, targets, options) for p in unit.programs}
+    programs, found = {}, []
+    for p in unit.programs:  # every program's errors, not only the first program's
+        try:
+            programs[p.name] = _compile_program(unit, p, targets, options)
+        except PrismError as exc:
+            found += [d for d in exc.diagnostics if d not in found]
+    if found:
+        raise PrismError(found)
     bundle = Bundle(source=unit.path, module=unit.module, programs=programs, options=options.as_dict(),
                     targets=[t.name for t in targets],
-                    dependencies=list(unit.dependencies), versions=tool_versions(), unit=unit)
+                    dependencies=[d for d in unit.dependencies if os.path.basename(d) != STDIN],
+                    versions=tool_versions(), unit=unit)
     attach_descriptors(bundle)
     return bundle
 
@@ -121,7 +133,7 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
             raise error(st.file, first_line(st), 1, f"target {t.name} ({stage}): {msg}") from None
         bundle.outputs.setdefault(t.name, {})[stage] = StageOutput(
             target=t.name, stage=stage, code=out.code, entry=out.entry,
-            file=f"{prog.name}/{stage}.{t.name}.{t.extension}")
+            file=t.file_name(prog.name, stage))
     reflection["bindings"][t.name] = mod.binding_table(reflection, t)
     if hasattr(mod, "reflection_extras"):
         reflection.update(mod.reflection_extras(reflection))

@@ -205,7 +205,7 @@ def _warm() -> None:
 
 def _handle(request: dict) -> dict:
     """Compile one request (in the forked child)."""
-    from .build_one import compile_to_dir
+    from .build_one import compile_to_dir, compile_to_file
     from .options import CompileOptions
     from .errors import PrismError
 
@@ -217,8 +217,12 @@ def _handle(request: dict) -> dict:
         os.umask(request["umask"] & 0o777)
     os.chdir(request["cwd"])
     try:
-        summary = compile_to_dir(request["sources"], request["out"], CompileOptions(**request["options"]),
-                                 depfile=request.get("depfile"), codegen=request.get("codegen"))
+        if request.get("single_file"):
+            summary = compile_to_file(request["sources"], request["out"], CompileOptions(**request["options"]),
+                                      depfile=request.get("depfile"))
+        else:
+            summary = compile_to_dir(request["sources"], request["out"], CompileOptions(**request["options"]),
+                                     depfile=request.get("depfile"), codegen=request.get("codegen"))
         return {"status": "ok", "summary": summary}
     except PrismError as exc:
         return {"status": "error", "diagnostics": [d.__dict__ for d in exc.diagnostics]}

@@ -2,12 +2,20 @@
 
 A `Diagnostic` is one message; a `PrismError` carries one or more of them and is the only
 exception type the CLI turns into `FILE:LINE:COL: error: …` output (exit 1, no traceback).
+A diagnostic without a position reads `FILE: error: …`; one without a file `prism: error: …`.
+`Reporter` prints them as the command line asked (`--errfmt`, `--color`): on a terminal with the
+source line and a caret under the column, in colour unless NO_COLOR; `json` is one document.
 """
 from __future__ import annotations
 
 import json
+import os
+import sys
 from dataclasses import asdict, dataclass, field
-from typing import Iterable
+from typing import Iterable, TextIO
+
+NO_FILE = ("", "<command line>")  # diagnostics about the invocation itself: `prism: error: …`
+_SGR = {"error": "1;31", "warning": "1;35", "note": "1;36", "where": "1", "caret": "1;32", "gutter": "1;34"}
 
 
 @dataclass(frozen=True)
@@ -20,15 +28,43 @@ class Diagnostic:
     message: str
     severity: str = "error"  # "error" | "warning" | "note"
 
-    def format(self, errfmt: str = "gcc") -> str:
-        """Render as `gcc` (FILE:LINE:COL: error: msg), `msvc` (FILE(LINE,COL): error: msg) or `json`."""
+    def where(self, errfmt: str = "gcc") -> str:
+        """`FILE:LINE:COL` (msvc: `FILE(LINE,COL)`), `FILE:LINE`, `FILE` or `prism` — no zeros."""
+        file = "prism" if self.file in NO_FILE else self.file
+        if self.line <= 0:
+            return file
+        if errfmt == "msvc":
+            return f"{file}({self.line},{self.col})" if self.col > 0 else f"{file}({self.line})"
+        return f"{file}:{self.line}:{self.col}" if self.col > 0 else f"{file}:{self.line}"
+
+    def format(self, errfmt: str = "gcc", color: bool = False) -> str:
+        """Render as `gcc` (FILE:LINE:COL: error: msg), `msvc` (FILE(LINE,COL): error: msg) or `json`;
+        `color`: ANSI SGR codes on the position and the severity (as gcc and rustc print them)."""
         if errfmt == "json":
             return json.dumps(asdict(self))
         # one line per diagnostic, whatever a library's log holds (tools parse these line by line)
         message = "; ".join(ln.strip() for ln in self.message.splitlines() if ln.strip()) or self.message
-        if errfmt == "msvc":
-            return f"{self.file}({self.line},{self.col}): {self.severity}: {message}"
-        return f"{self.file}:{self.line}:{self.col}: {self.severity}: {message}"
+        if color:
+            return f"{_paint('where', self.where(errfmt) + ':')} {_paint(self.severity, self.severity + ':')} " \
+                   f"{_paint('where', message)}"
+        return f"{self.where(errfmt)}: {self.severity}: {message}"
+
+    def excerpt(self, color: bool = False) -> list[str]:
+        """The source line and a caret under the column (gcc's layout), or [] when the line cannot be
+        read (no position, no such file, binary). Tabs before the column are kept so the caret aligns."""
+        if self.line <= 0 or self.file in NO_FILE:
+            return []
+        text = _source_line(self.file, self.line)
+        if text is None:
+            return []
+        number = str(self.line)
+        pad = " " * len(number)
+        lines = [f" {_paint('gutter', number + ' |') if color else number + ' |'} {text}"]
+        if self.col > 0:
+            lead = "".join(c if c == "\t" else " " for c in text[:self.col - 1])
+            lines.append(f" {_paint('gutter', pad + ' |') if color else pad + ' |'} {lead}"
+                         f"{_paint('caret', '^') if color else '^'}")
+        return lines
 
 
 @dataclass
@@ -48,6 +84,95 @@ class PrismError(Exception):
 
     def __reduce__(self):  # across a worker's pipe: rebuilt from the diagnostics, not from str(self)
         return (PrismError, (self.diagnostics,))
+
+
+class InternalError(PrismError):
+    """A bug in Prism itself (an unexpected exception, possibly in a worker): the CLI exits 2, not 1."""
+
+    def __reduce__(self):
+        return (InternalError, (self.diagnostics,))
+
+
+def _paint(kind: str, text: str) -> str:
+    return f"\x1b[{_SGR.get(kind, '1')}m{text}\x1b[0m"
+
+
+_LINE_CACHE: dict[str, list[str] | None] = {}
+STDIN_TEXT: dict[str, str] = {}  # "<stdin>" -> the text read from standard input (for excerpts)
+
+
+def _source_line(file: str, line: int) -> str | None:
+    if file not in _LINE_CACHE:
+        try:
+            if file in STDIN_TEXT:
+                text = STDIN_TEXT[file]
+            else:
+                with open(file, "rb") as f:
+                    data = f.read(32 << 20)
+                text = data.decode("utf-8")
+            _LINE_CACHE[file] = None if "\0" in text else text.splitlines()
+        except (OSError, UnicodeDecodeError, ValueError):
+            _LINE_CACHE[file] = None
+    lines = _LINE_CACHE[file]
+    return lines[line - 1].rstrip("\r\n") if lines and 0 < line <= len(lines) else None
+
+
+def color_wanted(choice: str, stream: TextIO) -> bool:
+    """`--color always|never|auto`: auto is on for a terminal unless NO_COLOR is set (no-color.org)."""
+    if choice == "always":
+        return True
+    if choice == "never":
+        return False
+    return bool(getattr(stream, "isatty", lambda: False)()) and not os.environ.get("NO_COLOR")
+
+
+class Reporter:
+    """Where a command's diagnostics go. gcc/msvc: one line each as they come (plus, on a terminal or
+    with `--color always`, the source line and a caret; colour as `color_wanted` says). json: nothing
+    until `close()`, which writes one document `{"diagnostics": [...], "summary": ...}` — so the whole
+    stream parses with one `json.loads`."""
+
+    def __init__(self, errfmt: str = "gcc", color: str = "auto", stream: TextIO | None = None):
+        self.errfmt = errfmt
+        self.stream = stream or sys.stderr
+        tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.excerpts = errfmt != "json" and (color == "always" or (color == "auto" and tty))
+        self.color = errfmt != "json" and color_wanted(color, self.stream)
+        self.collected: list[dict] = []
+        self.summary_text: str | None = None
+
+    def add(self, diagnostics: Iterable[Diagnostic]) -> None:
+        for d in diagnostics:
+            if self.errfmt == "json":
+                self.collected.append(asdict(d))
+                continue
+            print(d.format(self.errfmt, self.color), file=self.stream)
+            if self.excerpts:
+                for ln in d.excerpt(self.color):
+                    print(ln, file=self.stream)
+
+    def summary(self, text: str) -> None:
+        """A command's closing line (json: the document's `summary`)."""
+        if self.errfmt == "json":
+            self.summary_text = text
+        else:
+            print(text, file=self.stream)
+
+    def close(self) -> None:
+        if self.errfmt == "json":
+            doc: dict = {"diagnostics": self.collected}
+            if self.summary_text is not None:
+                doc["summary"] = self.summary_text
+            print(json.dumps(doc), file=self.stream)
+            self.collected, self.summary_text = [], None
+
+
+def did_you_mean(word: str, known: Iterable[str]) -> str:
+    """` (did you mean `wgsl`?)` for the closest known word (difflib), else ''."""
+    import difflib
+
+    close = difflib.get_close_matches(word, list(known), n=1, cutoff=0.6)
+    return f" (did you mean `{close[0]}`?)" if close else ""
 
 
 def error(file: str, line: int, col: int, message: str) -> PrismError:

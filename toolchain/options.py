@@ -24,10 +24,13 @@ class CompileOptions:
     # installed; toolchain.back.msl.check), run by compile_to_dir; it changes no output either.
     msl_check: bool = True
     allow_include_outside: bool = False  # @include may read outside the source's project and -I dirs
+    stage: str | None = None  # `-S`: the one source is a Vulkan GLSL stage file of this stage, whatever its suffix
+    stdin: str | None = None  # the text of the source `<stdin>` (`prism compile -`); not part of as_dict()
 
     def as_dict(self) -> dict:
         return {"targets": self.targets, "optimize": self.optimize, "defines": dict(self.defines),
                 "include_dirs": list(self.include_dirs), "spirv_version": self.spirv_version,
                 "vulkan_version": self.vulkan_version, "msl_version": self.msl_version, "msl_ios": self.msl_ios,
                 "gl_uniforms": self.gl_uniforms,
-                **({"allow_include_outside": True} if self.allow_include_outside else {})}
+                **({"allow_include_outside": True} if self.allow_include_outside else {}),
+                **({"stage": self.stage} if self.stage else {})}

@@ -10,7 +10,10 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-from .errors import Diagnostic, PrismError
+from .errors import Diagnostic, PrismError, did_you_mean
+
+
+STAGE_ABBREVIATIONS = {"vertex": "vert", "fragment": "frag", "compute": "comp", "geometry": "geom"}  # as glslc's suffixes
 
 
 @dataclass(frozen=True)
@@ -30,6 +33,13 @@ class Target:
     options: dict = field(default_factory=dict)
     thresholds: dict = field(default_factory=dict)
     sokol_define: str = ""
+    target_env: tuple[str, ...] = ()  # `prism compile --target-env` names that select this target
+    file_tag: str = ""  # in output names PROGRAM.STAGE[.TAG].EXT: "" when the extension alone names the target
+
+    def file_name(self, program: str, stage: str) -> str:
+        """The output file of one stage: `PROGRAM.STAGE[.TAG].EXT` (`cube.vert.spv`, `cube.frag.glsl330.glsl`)."""
+        tag = f".{self.file_tag}" if self.file_tag else ""
+        return f"{program}.{STAGE_ABBREVIATIONS.get(stage, stage)}{tag}.{self.extension}"
 
     @property
     def define(self) -> str:
@@ -55,9 +65,17 @@ def _load(directory: str) -> dict[str, Target]:
             descriptor=data.get("descriptor", ""), default=bool(data.get("default", True)),
             order=int(data.get("order", 100)),
             options=dict(data.get("options", {})), thresholds=dict(data.get("thresholds", {})),
-            sokol_define=data.get("sokol_define", ""),
+            sokol_define=data.get("sokol_define", ""), target_env=tuple(data.get("target_env", ())),
+            file_tag=str(data.get("file_tag", "" if data["name"] == data["extension"] else data["name"])),
         )
         out[t.name] = t
+    names: dict[tuple[str, str], str] = {}
+    for t in out.values():  # two profiles writing the same file names would overwrite each other
+        other = names.setdefault((t.file_tag, t.extension), t.name)
+        if other != t.name:
+            raise PrismError(Diagnostic(str(Path(directory) / f"{t.name}.toml"), 0, 0,
+                                        f"target {t.name} writes the same file names as {other} "
+                                        f"(file_tag '{t.file_tag}', extension '{t.extension}')"))
     return out
 
 
@@ -70,6 +88,17 @@ def default_targets() -> list[str]:
     return [n for n, t in all_targets().items() if t.default]
 
 
+def by_target_env(env: str) -> list[Target]:
+    """The targets a `--target-env` name selects (their profiles' `target_env`); unknown names are refused."""
+    known = all_targets()
+    found = [t for t in known.values() if env in t.target_env]
+    if not found:
+        envs = sorted({e for t in known.values() for e in t.target_env})
+        raise PrismError(Diagnostic("<command line>", 0, 0, f"unknown --target-env '{env}'{did_you_mean(env, envs)} "
+                                                            f"(known: {', '.join(envs)})"))
+    return found
+
+
 def resolve(names: list[str] | str | None) -> list[Target]:
     """Targets by name (a list, or a comma-separated string); None means the defaults.
     An unknown name is an error that lists the known ones."""
@@ -80,6 +109,6 @@ def resolve(names: list[str] | str | None) -> list[Target]:
         names = [n.strip() for n in names.split(",") if n.strip()]
     bad = [n for n in names if n not in known]
     if bad:
-        raise PrismError(Diagnostic("<command line>", 0, 0,
-                                    f"unknown target '{bad[0]}' (known: {', '.join(sorted(known))})"))
+        raise PrismError(Diagnostic("<command line>", 0, 0, f"unknown target '{bad[0]}'{did_you_mean(bad[0], known)} "
+                                                            f"(known: {', '.join(sorted(known))})"))
     return [known[n] for n in dict.fromkeys(names)]

@@ -23,7 +23,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..errors import Diagnostic, PrismError
+from ..errors import Diagnostic, PrismError, did_you_mean
 
 STAGE_SUFFIXES = (".vert", ".frag", ".comp", ".geom")
 KNOWN = {"sources", "targets", "out", "defines", "variants", "include_dirs", "optimize", "codegen", "cache",
@@ -115,7 +115,8 @@ def load(pyproject: str | os.PathLike | None = None, *, table: dict | None = Non
     root = path.parent
     unknown = sorted(set(table) - KNOWN)
     if unknown:
-        raise _err(path, f"[tool.prism]: unknown key '{unknown[0]}' (known: {', '.join(sorted(KNOWN))})")
+        raise _err(path, f"[tool.prism]: unknown key '{unknown[0]}'{did_you_mean(unknown[0], KNOWN)} "
+                         f"(known: {', '.join(sorted(KNOWN))})")
     patterns = table.get("sources")
     if isinstance(patterns, str):
         patterns = [patterns]

@@ -2,7 +2,8 @@
 from __future__ import annotations
 
 import argparse
-import sys
+
+from ._diagnostics import add_diagnostic_options
 
 
 def register(sub) -> None:
@@ -16,7 +17,7 @@ def register(sub) -> None:
     p.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     p.add_argument("-v", "--verbose", action="store_true", help="list each output directory compiled")
     p.add_argument("--no-progress", action="store_true", help="no progress bar even on a terminal")
-    p.add_argument("--errfmt", choices=["gcc", "msvc", "json"], default="gcc")
+    add_diagnostic_options(p)
     p.set_defaults(run=run)
 
 
@@ -24,11 +25,10 @@ def run(args: argparse.Namespace) -> int:
     from ..build.run import build
 
     def log(unit, err):
-        for d in err.diagnostics:
-            print(d.format(args.errfmt), file=sys.stderr)
+        args.reporter.add(err.diagnostics)
 
     res = build(args.project, jobs=args.jobs, clean_first=args.clean,
-                progress=False if (args.quiet or args.no_progress) else None, log=log)
+                progress=False if (args.quiet or args.no_progress or args.errfmt == "json") else None, log=log)
     if args.verbose and not args.quiet:
         for k in res.compiled_keys:
             print(f"  compiled {k}")

@@ -8,7 +8,8 @@ or Chromium is missing), else 0.
 from __future__ import annotations
 
 import argparse
-import sys
+
+from ._diagnostics import add_diagnostic_options
 
 _SEVERITY = {"error": "error", "warning": "warning", "info": "note"}
 
@@ -19,7 +20,7 @@ def register(sub) -> None:
                                    "SwiftShader adapter), and print its errors and warnings as FILE:LINE:COL. "
                                    "Nothing is rendered. Exit 1 when any file has an error.")
     p.add_argument("files", nargs="+", metavar="FILE", help="WGSL modules")
-    p.add_argument("--errfmt", choices=["gcc", "msvc", "json"], default="gcc")
+    add_diagnostic_options(p)
     p.set_defaults(run=run)
 
 
@@ -46,8 +47,7 @@ def run(args: argparse.Namespace) -> int:
                 checked += 1
         except RendererUnavailable as e:
             raise PrismError(diags + [Diagnostic("<command line>", 0, 0, f"check-wgsl: {e}")]) from None
-    for d in diags:
-        print(d.format(args.errfmt), file=sys.stderr)
+    args.reporter.add(diags)
     errors = {d.file for d in diags if d.severity == "error"}
     print(f"{checked - len(errors & {f for f, _ in sources})}/{len(args.files)} file(s) accepted by Tint")
     return 1 if errors else 0

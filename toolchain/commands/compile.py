@@ -2,41 +2,94 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
+
+from ._diagnostics import add_diagnostic_options
+
+
+STAGES = {"vert": "vertex", "vertex": "vertex", "frag": "fragment", "fragment": "fragment",
+          "comp": "compute", "compute": "compute", "geom": "geometry", "geometry": "geometry"}
+MSL_VERSIONS = ("1.0", "1.1", "1.2", "2.0", "2.1", "2.2", "2.3", "2.4", "3.0", "3.1", "3.2")
+VULKAN_SPIRV = {"1.0": "1.0", "1.1": "1.3", "1.2": "1.5", "1.3": "1.6"}  # --target-env vulkanX.Y: its newest SPIR-V
+_NOT_LEVELS = ("-O1", "-O2", "-O3", "-Og", "-Oz", "-Ofast")
+
+
+class _RefuseLevel(argparse.Action):
+    """`-O3` and friends: glslc/gcc habits that are not Prism's levels, refused by name."""
+
+    def __init__(self, option_strings, dest, **kwargs):
+        super().__init__(option_strings, dest, nargs=0, help=argparse.SUPPRESS)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        parser.error(f"{option_string} is not an optimization level of Prism: use -O (SPIR-V performance "
+                     f"passes), -Os (size passes) or -O0 (none, the default)")
+
+
+class _HelpFormatter(argparse.HelpFormatter):
+    """Lists the `--target-env` names from the target profiles when (and only when) help is shown."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if action.dest == "target_env":
+            from .. import targets as targets_mod
+
+            names = [f"{env} -> {t.name}" for t in targets_mod.all_targets().values() for env in t.target_env]
+            text += f"; names: {', '.join(names)}" if names else ""
+        return text
 
 
 def register(sub) -> None:
-    p = sub.add_parser("compile", help="compile a shader source to every target",
+    p = sub.add_parser("compile", help="compile a shader source to every target", formatter_class=_HelpFormatter,
                        description="Compile an annotated .glsl, a .wgsl, or Vulkan stage files "
                                    "(.vert/.frag/.comp) to SPIR-V, GLSL, GLSL ES, WGSL and MSL.")
-    p.add_argument("sources", nargs="+", help="one source, or a .vert + .frag pair")
-    p.add_argument("-o", "--output", help="output directory (default: build/<name>/)")
+    p.add_argument("sources", nargs="+", help="one source, or a .vert + .frag pair; '-' reads standard input "
+                                               "(with -S, or annotated GLSL; errors name it <stdin>)")
+    p.add_argument("-o", "--output", help="output directory (default: build/<name>/); a file name ending in a "
+                                          "target's extension (out.spv, out.wgsl, out.metal or out.msl, …) "
+                                          "writes exactly that file: one target, one stage")
     p.add_argument("--targets", help="comma-separated targets (default: spirv,glsl330,glsl450,essl300,wgsl,msl)")
+    p.add_argument("--target-env", dest="target_env", action="append", default=[], metavar="ENV",
+                   help="glslc-style target environment(s), comma-separated or repeated, added to --targets: "
+                        "vulkanX.Y selects spirv with --vulkan-version X.Y and that Vulkan's newest SPIR-V "
+                        "(1.0->1.0, 1.1->1.3, 1.2->1.5, 1.3->1.6) unless --spirv-version says otherwise")
+    p.add_argument("-S", "-fshader-stage", dest="stage", choices=sorted(STAGES), metavar="STAGE",
+                   help="the source is a Vulkan GLSL stage file of this stage whatever its suffix "
+                        "(vert|frag|comp|geom, or vertex|fragment|compute|geometry)")
     opt = p.add_mutually_exclusive_group()
     opt.add_argument("-O", dest="optimize", action="store_const", const="O", default="O0",
                      help="SPIR-V performance passes")
     opt.add_argument("-Os", dest="optimize", action="store_const", const="Os", help="SPIR-V size passes")
     opt.add_argument("-O0", dest="optimize", action="store_const", const="O0", help="no optimization (default)")
-    p.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]")
-    p.add_argument("-I", dest="include_dirs", action="append", default=[], metavar="DIR")
+    p.add_argument(*_NOT_LEVELS, action=_RefuseLevel)
+    p.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]",
+                   help="define a preprocessor macro for glslang (VALUE defaults to 1); repeatable")
+    p.add_argument("-I", dest="include_dirs", action="append", default=[], metavar="DIR",
+                   help="search DIR for @include / #include files (after the including file's directory); "
+                        "repeatable")
     p.add_argument("--allow-include-outside", action="store_true",
                    help="let @include read files outside the source's project (the nearest directory with a pyproject.toml or .git) and the -I directories")
-    p.add_argument("--errfmt", choices=["gcc", "msvc", "json"], default="gcc")
-    p.add_argument("--spirv-version", default="1.3", choices=["1.0", "1.1", "1.2", "1.3", "1.4", "1.5", "1.6"])
-    p.add_argument("--vulkan-version", default="1.1", choices=["1.0", "1.1", "1.2", "1.3"])
-    p.add_argument("--msl-version", default="2.1")
+    add_diagnostic_options(p)
+    p.add_argument("--spirv-version", choices=["1.0", "1.1", "1.2", "1.3", "1.4", "1.5", "1.6"],
+                   help="SPIR-V version of the hub and the spirv target (default 1.3, or what --target-env says)")
+    p.add_argument("--vulkan-version", choices=["1.0", "1.1", "1.2", "1.3"],
+                   help="Vulkan environment glslang and spirv-val target (default 1.1, or what --target-env says)")
+    p.add_argument("--msl-version", default="2.1", choices=MSL_VERSIONS, metavar="X.Y",
+                   help=f"Metal Shading Language version of the msl target (default 2.1; one of {', '.join(MSL_VERSIONS)})")
     p.add_argument("--msl-ios", action="store_true", help="MSL for iOS instead of macOS")
     p.add_argument("--gl-uniforms", choices=["plain", "blocks"], default="plain",
                    help="GL-style sources on GL targets: keep loose uniforms as plain uniforms by name "
                         "(default) or use the generated uniform blocks (as SPIR-V/WGSL/MSL do)")
     p.add_argument("--depfile", help="write a Make-format depfile (for Make, Ninja, CMake DEPFILE)")
+    p.add_argument("-MD", dest="md", action="store_true",
+                   help="as glslc: write a depfile beside the output (OUTPUT.d; the name -MF gives if any)")
+    p.add_argument("-MF", dest="mf", metavar="FILE", help="as glslc: the depfile's name (implies -MD; --depfile "
+                                                          "is the same thing)")
     p.add_argument("--codegen", metavar="KINDS",
                    help="uniform-struct code from reflection: python (OUT/MODULE_uniforms.py: numpy dtype + "
                         "ctypes.Structure), c (OUT/MODULE_uniforms.h with static asserts); comma-separated")
     p.add_argument("--no-msl-check", dest="msl_check", action="store_false",
                    help="skip the clang syntax check of MSL outputs against Prism's Metal-stdlib shim")
-    p.add_argument("-q", "--quiet", action="store_true")
+    p.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     p.add_argument("--no-daemon", action="store_true",
                    help="compile in this process only; start no warm compile server (also PRISM_NO_DAEMON=1)")
     p.set_defaults(run=run)
@@ -51,34 +104,137 @@ def parse_defines(items: list[str]) -> dict[str, str]:
     return out
 
 
+def _split(text: str | None) -> list[str]:
+    return [x.strip() for x in (text or "").split(",") if x.strip()]
+
+
+def _bad(message: str):
+    from ..errors import Diagnostic, PrismError
+
+    return PrismError(Diagnostic("", 0, 0, message))
+
+
+def resolve_target_env(args: argparse.Namespace) -> tuple[list[str] | None, str, str]:
+    """(targets, vulkan_version, spirv_version) from --targets, --target-env and the version flags."""
+    import re
+
+    names = _split(args.targets)
+    vulkan, spirv = args.vulkan_version, args.spirv_version
+    envs = [e for item in args.target_env for e in _split(item)]
+    if envs:
+        from .. import targets as targets_mod
+
+        for env in envs:
+            names += [t.name for t in targets_mod.by_target_env(env)]
+            m = re.fullmatch(r"vulkan(\d\.\d)", env)
+            if m:
+                vulkan = vulkan or m.group(1)
+                spirv = spirv or VULKAN_SPIRV[m.group(1)]
+    return (list(dict.fromkeys(names)) or None), vulkan or "1.1", spirv or "1.3"
+
+
+def single_file_target(out: str, names: list[str] | None) -> str | None:
+    """The one target `-o FILE.EXT` asks for, or None when `out` is a directory (no target's extension
+    or name as its suffix, or an existing directory). Ambiguous cases are refused."""
+    import os
+
+    suffix = Path(out).suffix.lower().lstrip(".")
+    if not suffix or os.path.isdir(out):
+        return None
+    from .. import targets as targets_mod
+
+    fits = [t for t in targets_mod.all_targets().values() if suffix in (t.extension, t.name)]
+    if not fits:
+        return None
+    if names:
+        chosen = targets_mod.resolve(names)
+        if len(chosen) != 1:
+            raise _bad(f"-o {out} writes one file, so it takes one target, not {len(chosen)} "
+                       f"({', '.join(t.name for t in chosen)}); give -o a directory for several")
+        if chosen[0] not in fits:
+            raise _bad(f"-o {out}: target {chosen[0].name} writes .{chosen[0].extension} files, not .{suffix}")
+        return chosen[0].name
+    candidates = [t for t in fits if t.default] or fits
+    if len(candidates) > 1:
+        raise _bad(f"-o {out}: .{suffix} is the extension of {', '.join(t.name for t in candidates)}: "
+                   f"name one with --targets")
+    return candidates[0].name
+
+
+def depfile_path(args: argparse.Namespace, out: str) -> str | None:
+    """--depfile FILE, -MF FILE (the same), or -MD alone: OUTPUT.d beside the output."""
+    given = list(dict.fromkeys(d for d in (args.depfile, args.mf) if d))
+    if len(given) > 1:
+        raise _bad(f"--depfile '{given[0]}' and -MF '{given[1]}' name two different depfiles")
+    if given:
+        return given[0]
+    return str(out).rstrip("/\\") + ".d" if args.md else None
+
+
+def read_stdin() -> str:
+    """Standard input as text (undecodable bytes kept, for the front door to locate)."""
+    import sys
+
+    from ..errors import STDIN_TEXT
+    from ..front.reading import MAX_SOURCE_BYTES, STDIN
+
+    data = sys.stdin.buffer.read(MAX_SOURCE_BYTES + 1)
+    if len(data) > MAX_SOURCE_BYTES:
+        raise _bad(f"standard input is more than the {MAX_SOURCE_BYTES >> 20} MiB Prism reads from one source")
+    text = data.decode("utf-8", "surrogateescape")
+    STDIN_TEXT[STDIN] = text
+    return text
+
+
 def run(args: argparse.Namespace) -> int:
     import os
 
     from .. import daemon
 
-    options = dict(targets=args.targets.split(",") if args.targets else None, optimize=args.optimize,
+    targets, vulkan_version, spirv_version = resolve_target_env(args)
+    options = dict(targets=targets, optimize=args.optimize,
                    defines=parse_defines(args.defines), include_dirs=args.include_dirs,
-                   spirv_version=args.spirv_version, vulkan_version=args.vulkan_version,
+                   spirv_version=spirv_version, vulkan_version=vulkan_version,
                    msl_version=args.msl_version, msl_ios=args.msl_ios, msl_check=args.msl_check,
                    gl_uniforms=args.gl_uniforms)
     if args.allow_include_outside:
         options["allow_include_outside"] = True
-    sources = args.sources
-    out = args.output or str(Path("build") / Path(sources[0]).stem)
+    sources = list(args.sources)
+    if "-" in sources:
+        if len(sources) > 1:
+            raise _bad("'-' (standard input) must be the only source")
+        from ..front.reading import STDIN
+
+        options["stdin"], sources = read_stdin(), [STDIN]
+    if args.stage:
+        if len(sources) > 1:
+            raise _bad(f"-S {args.stage} names the stage of one source file, not of {len(sources)}")
+        options["stage"] = STAGES[args.stage]
+    stem = "stdin" if "stdin" in options else Path(sources[0]).stem
+    out = args.output or str(Path("build") / stem)
+    single = single_file_target(out, targets) if args.output else None
+    if single:
+        options["targets"] = [single]
+        if args.codegen:
+            raise _bad(f"--codegen writes files beside an artifact directory: give -o a directory, not {out}")
+    depfile = depfile_path(args, out)
     codegen = [k.strip() for k in args.codegen.split(",") if k.strip()] if args.codegen else None
     use_daemon = daemon.enabled() and not args.no_daemon
-    answer = daemon.request_compile({"sources": sources, "out": out, "options": options, "depfile": args.depfile,
-                                     "codegen": codegen, "cwd": os.getcwd(), "umask": daemon.current_umask()}) \
-        if use_daemon else None
+    answer = daemon.request_compile({"sources": sources, "out": out, "options": options, "depfile": depfile,
+                                     "codegen": codegen, "single_file": bool(single), "cwd": os.getcwd(),
+                                     "umask": daemon.current_umask()}) if use_daemon else None
     if answer is None:  # no warm server: compile here (isolated), then leave one for the next call
         from ..cli import ensure_site
 
         ensure_site()
-        from ..build_one import compile_to_dir
+        from ..build_one import compile_to_dir, compile_to_file
         from ..options import CompileOptions
 
-        summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=args.depfile, isolate=True,
-                                 codegen=codegen)
+        if single:
+            summary = compile_to_file(sources, out, CompileOptions(**options), depfile=depfile, isolate=True)
+        else:
+            summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=depfile, isolate=True,
+                                     codegen=codegen)
         if use_daemon:
             daemon.spawn()
     elif answer["status"] == "ok":
@@ -88,8 +244,12 @@ def run(args: argparse.Namespace) -> int:
 
         if answer["status"] == "error":
             raise PrismError([Diagnostic(**d) for d in answer["diagnostics"]])
+        if answer["status"] == "internal":  # a Python exception in the server: a bug in Prism (exit 2)
+            from ..errors import InternalError
+
+            raise InternalError(Diagnostic(sources[0], 0, 0, answer["message"]))
         file, line, col = answer.get("where") or (sources[0], 0, 0)
         raise PrismError(Diagnostic(file, line, col, answer["message"]))
     if not args.quiet:
-        print(summary, file=sys.stderr)
+        args.reporter.summary(summary)
     return 0

@@ -6,6 +6,8 @@ import os
 import sys
 from pathlib import Path
 
+from ._diagnostics import add_diagnostic_options
+
 
 def register(sub) -> None:
     p = sub.add_parser(
@@ -39,7 +41,7 @@ def register(sub) -> None:
     p.add_argument("--precision", action="store_true",
                    help="also run the float precision probes (prism precision) into OUTPUT/precision/")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress output")
-    p.add_argument("--errfmt", choices=["gcc", "msvc", "json"], default="gcc")
+    add_diagnostic_options(p)
     p.set_defaults(run=run)
 
 
@@ -80,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
     expectations = exp_mod.load(exp_path) if exp_path and exp_path.exists() else []
     if exp_path and not exp_path.exists() and not args.update_expectations:
         expectations = exp_mod.load(exp_path)  # raises: not found
-    progress = Progress(enabled=not args.quiet)
+    progress = Progress(enabled=not args.quiet and args.errfmt != "json")
     if args.paths[0] == "merge" and not os.path.exists("merge"):
         from ..matrix.merge import merge
 

@@ -2,7 +2,8 @@
 from __future__ import annotations
 
 import argparse
-import sys
+
+from ._diagnostics import add_diagnostic_options
 
 
 def register(sub) -> None:
@@ -24,7 +25,7 @@ def register(sub) -> None:
                         "and report how many mutants validation detects (SOURCE may be a directory)")
     p.add_argument("--jobs", type=int, default=2, help="renderer processes at once (default 2)")
     p.add_argument("--timeout", type=float, default=120.0, help="seconds per renderer process")
-    p.add_argument("--errfmt", choices=["gcc", "msvc", "json"], default="gcc")
+    add_diagnostic_options(p)
     p.set_defaults(run=run)
 
 
@@ -40,8 +41,9 @@ def run(args: argparse.Namespace) -> int:
                       golden_dir=args.golden_dir, targets=args.targets.split(",") if args.targets else None,
                       jobs=args.jobs, timeout=args.timeout)
     print(format_table(report))
-    for w in report.warnings:
-        print(f"{report.scene}:0:0: warning: {w}", file=sys.stderr)
+    from ..errors import Diagnostic
+
+    args.reporter.add([Diagnostic(str(report.scene), 0, 0, w, "warning") for w in report.warnings])
     for line in report.updated:
         print(f"golden {line}")
     report.cleanup()

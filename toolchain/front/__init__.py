@@ -15,7 +15,7 @@ import os
 from ..errors import error
 from .annotated import load_annotated
 from .glstyle import GL_ONLY_EXTENSIONS, is_annotated, is_gl_style, load_glstyle
-from .reading import clip, read_utf8
+from .reading import STDIN, clip, read_utf8
 from .model import PipelineLine, ProgramSource, SourceUnit, StageSource
 from .stagefiles import STAGE_EXTENSIONS, load_stage_file, load_stage_files
 from .wgsl import load_wgsl
@@ -27,9 +27,22 @@ __all__ = [
 
 
 def load_source(path, *, include_dirs=(), defines={},  # noqa: B006 - never mutated
-                allow_include_outside: bool = False) -> SourceUnit:
+                allow_include_outside: bool = False, stage: str | None = None) -> SourceUnit:
     """Load one source. `path` may also be a list/tuple of stage files (e.g. a .vert + .frag pair).
-    `allow_include_outside`: let `@include` read files outside the source's project and `include_dirs`."""
+    `allow_include_outside`: let `@include` read files outside the source's project and `include_dirs`.
+    `stage` (`prism compile -S`): the one source is a Vulkan GLSL stage file of that stage, whatever its
+    suffix. `<stdin>` (see `reading.provide`) is that, or annotated GLSL."""
+    if stage is not None:
+        paths = [path] if isinstance(path, (str, os.PathLike)) else list(path)
+        if len(paths) != 1:
+            raise error("", 0, 0, f"-S {stage} names the stage of one source file, not of {len(paths)}")
+        return load_stage_files(paths, include_dirs, stage=stage)
+    if str(path) == STDIN:
+        if is_annotated(read_utf8(STDIN)):
+            return load_annotated(STDIN, include_dirs=include_dirs, defines=defines,
+                                  allow_include_outside=allow_include_outside)
+        raise error(STDIN, 0, 0, "a source read from standard input needs -S STAGE (vert, frag, comp, geom) "
+                                 "unless it is annotated GLSL (@vs/@fs/@program)")
     if isinstance(path, (list, tuple)):
         if len(path) == 1:
             path = path[0]

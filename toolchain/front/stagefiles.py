@@ -13,7 +13,7 @@ import re
 from ..errors import error
 from . import limits
 from .includes import expand_includes
-from .reading import clip, read_utf8
+from .reading import STDIN, clip, read_utf8
 from .model import ProgramSource, SourceUnit, StageSource, empty_options
 
 STAGE_EXTENSIONS = {".vert": "vertex", ".frag": "fragment", ".comp": "compute", ".geom": "geometry"}
@@ -21,14 +21,15 @@ _VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version\b", re.M)
 
 
 def _stem(path: str) -> str:
-    return os.path.splitext(os.path.basename(path))[0]
+    """The program name of a stage file: its stem (`<stdin>` is a program named "stdin")."""
+    return "stdin" if path == STDIN else os.path.splitext(os.path.basename(path))[0]
 
 
-def load_stage_file(path, include_dirs=()) -> StageSource:
-    """Read one stage file into a StageSource (stage from the extension; `#include` expanded)."""
+def load_stage_file(path, include_dirs=(), stage: str | None = None) -> StageSource:
+    """Read one stage file into a StageSource (stage from the extension unless given; `#include` expanded)."""
     path = str(path)
     ext = os.path.splitext(path)[1].lower()
-    stage = STAGE_EXTENSIONS.get(ext)
+    stage = stage or STAGE_EXTENSIONS.get(ext)
     if stage is None:
         raise error(path, 0, 0, f"unknown stage file extension '{clip(ext)}' (expected .vert, .frag, .comp or .geom)")
     text = read_utf8(path)
@@ -43,8 +44,9 @@ def load_stage_file(path, include_dirs=()) -> StageSource:
     return StageSource(os.path.basename(path), stage, glsl, line_map, empty_options(), path)
 
 
-def load_stage_files(paths, include_dirs=()) -> SourceUnit:
-    """One program from one or more stage files (at most one per stage; compute stands alone)."""
+def load_stage_files(paths, include_dirs=(), stage: str | None = None) -> SourceUnit:
+    """One program from one or more stage files (at most one per stage; compute stands alone).
+    `stage`: the stage of the one file given, whatever its suffix (`prism compile -S`)."""
     if isinstance(paths, (str, os.PathLike)):
         paths = [paths]
     paths = [str(p) for p in paths]
@@ -53,12 +55,13 @@ def load_stage_files(paths, include_dirs=()) -> SourceUnit:
     stages: dict[str, StageSource] = {}
     for p in paths:
         ext = os.path.splitext(p)[1].lower()
-        stage = STAGE_EXTENSIONS.get(ext)
-        if stage is None:
-            raise error(p, 0, 0, f"unknown stage file extension '{clip(ext)}' (expected .vert, .frag, .comp or .geom)")
-        if stage in stages:
-            raise error(p, 0, 0, f"two {stage} stage files given ('{stages[stage].file}' and '{p}')")
-        stages[stage] = load_stage_file(p, include_dirs)
+        kind = stage or STAGE_EXTENSIONS.get(ext)
+        if kind is None:
+            raise error(p, 0, 0, f"unknown stage file extension '{clip(ext)}' (expected .vert, .frag, .comp or "
+                                 f".geom, or give the stage with -S)")
+        if kind in stages:
+            raise error(p, 0, 0, f"two {kind} stage files given ('{stages[kind].file}' and '{p}')")
+        stages[kind] = load_stage_file(p, include_dirs, stage=kind)
     if "compute" in stages and len(stages) > 1:
         raise error(stages["compute"].file, 0, 0, "a .comp file cannot be combined with graphics stage files")
     stems = {_stem(p) for p in paths}

@@ -74,7 +74,14 @@ def build_hub(unit: SourceUnit, prog: ProgramSource, defines: dict, options: Com
     if unit.kind == "wgsl":
         spv = _wgsl_hub(unit, prog, options)
     else:
-        spv = {stage: _glslang(st, defines, options) for stage, st in prog.stages.items()}
+        spv, found = {}, []
+        for stage, st in prog.stages.items():  # every stage's errors, not only the first stage's
+            try:
+                spv[stage] = _glslang(st, defines, options)
+            except PrismError as exc:
+                found += [d for d in exc.diagnostics if d not in found]
+        if found:
+            raise PrismError(found)
     mods = {stage: Module.from_bytes(b) for stage, b in spv.items()}
     if "vertex" in mods:
         strip_unused_inputs(mods["vertex"])  # attributes never read are in no target and no layout

@@ -6,7 +6,7 @@ descriptor per graphics API whose targets were compiled:
     vulkan <- spirv      webgpu <- wgsl / wgsl-wgpu      metal <- msl      gl <- glsl* / essl300
     d3d12 <- hlsl6 / hlsl5
 
-and stores them in `ProgramBundle.descriptors[api]` (written as `PROGRAM/pipeline.API.json`).
+and stores them in `ProgramBundle.descriptors[api]` (written as `PROGRAM.pipeline.API.json`).
 Each emitter is one module (`vulkan`, `webgpu`, `metal`, `gl`) exposing `API` and
 `emit(EmitContext) -> dict`; which targets feed it is the target profiles' `descriptor` key.
 """
@@ -38,7 +38,7 @@ def _emitter(api: str):
 # ---- reading ------------------------------------------------------------------------------------
 
 def load(path_or_dir, api: str, program: str | None = None) -> dict:
-    """A descriptor: `path_or_dir` is a pipeline.API.json file, a PROGRAM/ directory or an artifact
+    """A descriptor: `path_or_dir` is a pipeline.API.json file, a directory holding one or an artifact
     directory (its manifest.json names the file; `program` picks one when there are several)."""
     if api not in apis():
         raise ValueError(f"unknown API '{api}' (expected {'|'.join(apis())})")
@@ -59,7 +59,7 @@ def load(path_or_dir, api: str, program: str | None = None) -> dict:
             raise FileNotFoundError(f"{p}: program '{program}' has no {api} descriptor "
                                     f"(compile a target for that API)")
         return json.loads((p / rel).read_text(encoding="utf-8"))
-    for cand in ([p / program / f"pipeline.{api}.json"] if program else []) + [p / f"pipeline.{api}.json"]:
+    for cand in ([p / f"{program}.pipeline.{api}.json"] if program else []) + [p / f"pipeline.{api}.json"]:
         if cand.is_file():
             return json.loads(cand.read_text(encoding="utf-8"))
     raise FileNotFoundError(f"no pipeline.{api}.json under {p}")

@@ -57,7 +57,7 @@ def compile_probe_files(files: list[str], targets: list[str], optimize: list[str
                 except Exception as e:  # noqa: BLE001 - a compile failure is a report row, not a crash
                     err = str(e)
                 ms = (time.perf_counter() - t0) * 1000.0
-                size = sum(p.stat().st_size for p in d.glob("*/*") if p.suffix in (".spv", ".glsl", ".wgsl")) \
+                size = sum(p.stat().st_size for p in d.glob("*") if p.suffix in (".spv", ".glsl", ".wgsl")) \
                     if err is None else 0
                 recs.append({"file": f, "target": t, "optimize": o, "compile_ms": round(ms, 3), "error": err,
                              "code_bytes": size})

@@ -2,7 +2,7 @@
 field that Prism emits proven to matter by a scene?
 
 For each program (a shader with a scene): compile once, then change one field of one emitted artifact
-at a time — a pipeline descriptor (`PROGRAM/pipeline.API.json`) or the shared `reflection.json` —
+at a time — a pipeline descriptor (`PROGRAM.pipeline.API.json`) or the shared `reflection.json` —
 and draw the mutant on a renderer that consumes it. A mutant is *detected* when validation of that
 cell would fail: the renderer refuses or crashes, the image breaks the scene's `[[expect]]`, or it
 differs from the cell's golden (from the unmutated image where there is no golden) beyond the

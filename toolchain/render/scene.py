@@ -76,7 +76,7 @@ from typing import Any
 
 import numpy as np
 
-from toolchain.errors import PrismError, error
+from toolchain.errors import PrismError, did_you_mean, error
 from toolchain.render.meshes import MeshData, cube_mesh, load_obj, quad_mesh
 from toolchain.render.textures import make_texture
 from toolchain.render.transforms import look_at, perspective, rotate, scale, to_glsl, translate
@@ -294,7 +294,8 @@ class _Loader:
     def unknown(self, tbl: dict, allowed: set, table: str):
         for k in tbl:
             if k not in allowed:
-                raise self.fail(table, k, f"unknown key `{_dot(table, k)}` (expected one of: {', '.join(sorted(allowed))})")
+                raise self.fail(table, k, f"unknown key `{_dot(table, k)}`{did_you_mean(k, allowed)} "
+                                          f"(expected one of: {', '.join(sorted(allowed))})")
 
     # -- the document
     def build(self, doc: dict) -> Scene:

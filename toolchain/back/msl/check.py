@@ -80,7 +80,7 @@ def check_bundle(bundle) -> None:
         emitted = out.code.split("\n")[line - 1] if 0 < line <= out.code.count("\n") + 1 else ""
         st = bundle.unit.program(prog).stages.get(stage) if getattr(bundle, "unit", None) else None
         file, src_line = source_line(st, emitted) if st is not None else (bundle.source, 0)
-        where = f"{prog}/{stage}.msl.metal:{line}:{prepared.column(line, col)}"
+        where = f"{out.file}:{line}:{prepared.column(line, col)}"
         snippet = f" in `{emitted.strip()}`" if emitted.strip() else ""
         first = error(file, src_line, 1, f"target msl ({stage}): clang rejected the emitted MSL at {where}: "
                                          f"{msg}{snippet} (checked against Prism's Metal-stdlib shim; "

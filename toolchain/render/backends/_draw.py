@@ -264,9 +264,12 @@ class DrawJob:
             return descriptor_layout
         from toolchain.pipeline.state import parse_state
         read = None
-        spv = self.artifacts / self.program / "vertex.spirv.spv"
         try:
+            import json
+
             from toolchain.pipeline import read_vertex_inputs
+            manifest = json.loads((self.artifacts / "manifest.json").read_text(encoding="utf-8"))
+            spv = self.artifacts / manifest["programs"][self.program]["targets"]["spirv"]["vertex"]["file"]
             read = read_vertex_inputs(spv.read_bytes()) if spv.is_file() else None
         except Exception:  # noqa: BLE001 - fall back to the descriptor's attribute names
             read = None
