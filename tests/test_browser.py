@@ -181,7 +181,7 @@ def test_every_scene_passes_on_the_browsers(scene, tmp_path):
 
 # --------------------------------------------------------------------------- tampered artifacts
 def _tamper_webgpu_offset(art):
-    p = art / "cube" / "pipeline.webgpu.json"
+    p = art / "cube.pipeline.webgpu.json"
     d = json.loads(p.read_text())
     attrs = d["vertex"]["buffers"][0]["attributes"]
     assert [a["offset"] for a in attrs] == [0, 12]
@@ -190,7 +190,7 @@ def _tamper_webgpu_offset(art):
 
 
 def _tamper_gl_blend(art):
-    p = art / "cube" / "pipeline.gl.json"
+    p = art / "cube.pipeline.gl.json"
     d = json.loads(p.read_text())
     assert d["state"]["GL_BLEND"] is False
     d["state"].update({"GL_BLEND": True, "glBlendEquationSeparate": ["GL_FUNC_ADD", "GL_FUNC_ADD"],
@@ -234,7 +234,7 @@ def test_wgsl_only_tint_rejects_fails_only_chromium_webgpu(tmp_path):
 def test_angle_compile_error_is_located(cube, tmp_path):
     art = tmp_path / "art"
     shutil.copytree(cube, art)
-    p = art / "cube" / "fragment.essl300.glsl"
+    p = art / "cube.frag.essl300.glsl"
     lines = p.read_text().splitlines()
     n = next(i for i, text in enumerate(lines) if text.startswith("void main()"))
     lines.insert(n, "void prism_broken() { undeclared_thing = 1.0; }")
@@ -247,7 +247,7 @@ def test_angle_compile_error_is_located(cube, tmp_path):
     cube_src = (SHADERS / "cube.glsl").read_text().splitlines()
     fs_line = next(i for i, t in enumerate(cube_src, 1) if t.startswith("@fs ")) + 1
     assert f"{SHADERS / 'cube.glsl'}:{fs_line}:1: error: target essl300 (fragment): ANGLE" in res["message"]
-    assert f"cube/fragment.essl300.glsl:{n + 1}:1: 'undeclared_thing' : undeclared identifier" in res["message"]
+    assert f"cube.frag.essl300.glsl:{n + 1}:1: 'undeclared_thing' : undeclared identifier" in res["message"]
 
 
 # --------------------------------------------------------------------------- prism check-wgsl
@@ -265,7 +265,7 @@ def test_check_wgsl(tmp_path, write):
     assert f"bad.wgsl:6:9: error: Tint: {UNIFORMITY}" in err
     assert "bad.wgsl:5:3: note: Tint: control flow depends on possibly non-uniform value" in err
     assert any(re.fullmatch(r"syntax\.wgsl:1:\d+: error: Tint: expected .*", e) for e in err), err
-    assert "missing.wgsl:0:0: error: cannot read missing.wgsl: No such file or directory" in err
+    assert "missing.wgsl: error: cannot read missing.wgsl: No such file or directory" in err
     assert "1/4 file(s) accepted by Tint" in r.stdout
 
 
@@ -273,4 +273,4 @@ def test_check_wgsl_without_chromium(tmp_path, write):
     write("ok.wgsl", "@fragment fn main() -> @location(0) vec4f { return vec4f(1.0); }\n")
     r = prism("check-wgsl", "ok.wgsl", cwd=tmp_path, env={"PRISM_CHROMIUM": str(tmp_path / "none")})
     assert r.returncode == 1 and "Traceback" not in r.stderr
-    assert "<command line>:0:0: error: check-wgsl: renderer chromium-webgpu unavailable: install chromium" in r.stderr
+    assert "prism: error: check-wgsl: renderer chromium-webgpu unavailable: install chromium" in r.stderr

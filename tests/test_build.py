@@ -103,7 +103,7 @@ def test_build_layout_noop_and_include_edit(tmp_path):
                     for a in "01" for b in "14"}
     man = json.loads((d / "out/cube/SHADOWS-1_LIGHTS-4/manifest.json").read_text())
     assert man["options"]["defines"] == {"QUALITY": "2", "SHADOWS": "1", "LIGHTS": "4"}
-    assert (d / "out/cube/SHADOWS-1_LIGHTS-4/cube/vertex.spirv.spv").read_bytes()[:4] == b"\x03\x02\x23\x07"
+    assert (d / "out/cube/SHADOWS-1_LIGHTS-4/cube.vert.spv").read_bytes()[:4] == b"\x03\x02\x23\x07"
     assert (d / ".prism-cache").is_dir()
 
     before = snapshot(d / "out", d / ".prism-cache")
@@ -144,12 +144,12 @@ def test_option_changes_rebuild_what_they_affect(tmp_path):
     assert not (d / "out/cube/V-0").exists() and (d / "out/cube/V-1").is_dir()
     write_config(d, variants={"V": ["1", "2"]}, defines={"QUALITY": "3"}, targets=("spirv", "wgsl", "msl"))
     assert len(compiled(build(d))) == 4
-    assert (d / "out/cube/V-1/cube/vertex.msl.metal").is_file()
+    assert (d / "out/cube/V-1/cube.vert.metal").is_file()
     # back to an earlier configuration: restored from the cache, no compile
     write_config(d, variants={"V": ["1", "2"]}, defines={"QUALITY": "3"})
     r = build(d)
     assert compiled(r) == set() and "from cache 4" in r.stdout
-    assert not (d / "out/cube/V-1/cube/vertex.msl.metal").exists()
+    assert not (d / "out/cube/V-1/cube.vert.metal").exists()
     # --clean: everything again
     r = build(d, "--clean")
     assert "compiled 4" in r.stdout
@@ -295,7 +295,7 @@ prism_add_shaders(TARGET game_shaders ALL
 
     out = cbuild()
     assert "compiling shaders/cube.glsl" in out and "compiling shaders/lights_array.glsl" in out
-    assert (b / "shaders/cube/cube/vertex.spirv.spv").is_file()
+    assert (b / "shaders/cube/cube.vert.spv").is_file()
     assert (b / "shaders/lights_array/lights_array_uniforms.h").is_file()
     assert "no work to do" in cbuild()
     time.sleep(0.01)
@@ -348,16 +348,16 @@ codegen = ["python"]
     assert r.returncode == 0, r.stdout + r.stderr
     wheel = next((proj / "dist").glob("*.whl"))
     names = set(zipfile.ZipFile(wheel).namelist())
-    for f in ("mygame/shaders/cube/cube/vertex.spirv.spv", "mygame/shaders/cube/cube/fragment.wgsl.wgsl",
+    for f in ("mygame/shaders/cube/cube.vert.spv", "mygame/shaders/cube/cube.frag.wgsl",
               "mygame/shaders/cube/manifest.json", "mygame/shaders/cube/cube_uniforms.py",
-              "mygame/shaders/cube/cube/pipeline.webgpu.json"):
+              "mygame/shaders/cube/cube.pipeline.webgpu.json"):
         assert f in names, sorted(names)
     assert not any(".prism-cache" in n for n in names)
     import tarfile
 
     sdist = next((proj / "dist").glob("*.tar.gz"))
     snames = tarfile.open(sdist).getnames()
-    assert "mygame-0.1.0/src/mygame/shaders/cube/cube/vertex.spirv.spv" in snames
+    assert "mygame-0.1.0/src/mygame/shaders/cube/cube.vert.spv" in snames
     assert not any(".prism-cache" in n for n in snames)
 
 

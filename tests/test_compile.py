@@ -168,7 +168,7 @@ def test_stage_file_pair(write, tmp_path):
     wgsl = refl["bindings"]["wgsl"]
     assert wgsl["tex"] == {"group": 0, "binding": 1} and wgsl["tex_smp"]["group"] == 0
     assert wgsl["tex_smp"]["binding"] not in (0, 1)
-    code = (tmp_path / "out" / "scene" / "fragment.wgsl.wgsl").read_text()
+    code = (tmp_path / "out" / "scene.frag.wgsl").read_text()
     assert "texture_2d<f32>" in code and ": sampler;" in code
 
 
@@ -176,7 +176,7 @@ def test_single_fragment_stage_file(write, tmp_path):
     f = write("blur.frag", "#version 450\nlayout(location=0) out vec4 c;\nvoid main(){ c = vec4(0.5); }\n")
     r = prism("compile", f, "-o", tmp_path / "out")
     assert r.returncode == 0, r.stderr
-    assert (tmp_path / "out" / "blur" / "fragment.wgsl.wgsl").exists()
+    assert (tmp_path / "out" / "blur.frag.wgsl").exists()
 
 
 def test_wgsl_module_source(write, tmp_path):
@@ -207,7 +207,7 @@ def test_defines_and_include_dirs(write, tmp_path):
     assert r.returncode == 0, r.stderr
     r = prism("compile", src, "-I", tmp_path / "inc", "-o", tmp_path / "out2", "--errfmt", "json")
     assert r.returncode == 1
-    diag = json.loads(r.stderr.strip().splitlines()[0])
+    diag = json.loads(r.stderr)["diagnostics"][0]  # the whole stream is one JSON document
     assert diag["file"].endswith("common.glsl") and diag["line"] == 2 and "QUALITY" in diag["message"]
     assert not (tmp_path / "out2").exists()
 
@@ -343,7 +343,7 @@ def test_output_directory_cannot_be_written(tmp_path):
     blocker.write_text("not a directory")
     r = prism("compile", CUBE, "-o", blocker / "out")
     assert r.returncode == 1 and "Traceback" not in r.stderr
-    assert r.stderr.startswith(f"{blocker / 'out'}:0:0: error: cannot write output")
+    assert r.stderr.startswith(f"{blocker / 'out'}: error: cannot write output")  # no position: no :0:0
 
 
 def test_binding_collision_in_one_space(write, tmp_path):

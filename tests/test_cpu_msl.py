@@ -82,11 +82,11 @@ def _edit(path: Path, old: str, new: str, count: int = 1) -> None:
 
 
 def _tamper_fragment_sign(art):
-    _edit(art / "cube" / "fragment.msl.metal", "fast::max(dot(n, l), 0.0)", "fast::max(-dot(n, l), 0.0)")
+    _edit(art / "cube.frag.metal", "fast::max(dot(n, l), 0.0)", "fast::max(-dot(n, l), 0.0)")
 
 
 def _tamper_attribute_offset(art):
-    p = art / "cube" / "pipeline.metal.json"
+    p = art / "cube.pipeline.metal.json"
     d = json.loads(p.read_text())
     normal = next(a for a in d["vertexDescriptor"]["attributes"] if a["name"] == "normal")
     assert normal["offset"] == 12
@@ -125,7 +125,7 @@ def _compile(tmp_path: Path, source: Path, targets=("spirv", "msl")) -> Path:
 
 def test_swapped_buffer_indices_fail_the_msl_cells(tmp_path):
     art = _compile(tmp_path, SHADERS / "multi_block.glsl")
-    p = art / "multi_block" / "pipeline.metal.json"
+    p = art / "multi_block.pipeline.metal.json"
     d = json.loads(p.read_text())
     bufs = d["arguments"]["vertex"]["buffers"]
     assert [b["name"] for b in bufs] == ["Transform", "Animation"]
@@ -170,7 +170,7 @@ def test_dropped_clip_space_z_fixup_fails_the_msl_cells(tmp_path):
     kw = dict(renderers=["lavapipe", "osmesa", "cpu-msl"], scene=str(scene), golden_dir=str(tmp_path / "no-goldens"))
     ok = validate(str(art), out_dir=str(tmp_path / "ok"), **kw)
     assert ok.passed, [(c.name, c.reasons) for c in ok.cells]   # near-plane clipping agrees with lavapipe
-    _edit(art / "cube" / "vertex.msl.metal",
+    _edit(art / "cube.vert.metal",
           "out.gl_Position.z = (out.gl_Position.z + out.gl_Position.w) * 0.5;", "")
     bad = validate(str(art), out_dir=str(tmp_path / "bad"), **kw)
     assert {c.renderer for c in bad.cells if c.status == "pass"} == {"lavapipe", "osmesa"}
@@ -194,7 +194,7 @@ def test_harness_is_built_once_per_content_and_then_cached(tmp_path):
     assert warm["harness"]["cached"] is True and warm["harness"]["key"] == cold["harness"]["key"]
     assert (read_png(cold["images"][0]) == read_png(warm["images"][0])).all()
     assert list((tmp_path / "cache" / "cpu-msl").glob("*/harness.so"))
-    _edit(art / "cube" / "fragment.msl.metal", "0.100000001490116119384765625", "0.2")
+    _edit(art / "cube.frag.metal", "0.100000001490116119384765625", "0.2")
     changed = _draw(art, tmp_path / "c", env)
     assert changed["harness"]["cached"] is False and changed["harness"]["key"] != cold["harness"]["key"]
 
@@ -207,17 +207,17 @@ def test_without_clang_the_renderer_is_unavailable(tmp_path):
 
 def test_msl_clang_rejects_is_an_error_naming_the_line(tmp_path):
     art = _compile(tmp_path, CUBE)
-    _edit(art / "cube" / "fragment.msl.metal", "float3 n = fast::normalize(in.v_normal);",
+    _edit(art / "cube.frag.metal", "float3 n = fast::normalize(in.v_normal);",
           "float3 n = fast::normalize(in.v_normal, in.v_world);")
     r = _draw(art, tmp_path / "out")
     assert r["status"] == "error" and "clang rejected the MSL of cube" in r["message"]
     assert "\n" not in r["message"]   # one line: what validate's cell reason shows
-    assert "cube/fragment.msl.metal:31:16: no matching function for call to 'normalize'" in r["message"]
+    assert "cube.frag.metal:31:16: no matching function for call to 'normalize'" in r["message"]
 
 
 def test_a_buffer_the_descriptor_does_not_bind_is_an_error(tmp_path):
     art = _compile(tmp_path, CUBE)
-    p = art / "cube" / "pipeline.metal.json"
+    p = art / "cube.pipeline.metal.json"
     d = json.loads(p.read_text())
     d["arguments"]["fragment"]["buffers"][0]["index"] = 3
     p.write_text(json.dumps(d))
@@ -234,7 +234,7 @@ def test_prism_compile_checks_msl_with_clang(tmp_path):
     assert r.returncode == 0, r.stderr
     r = prism("compile", "cube.glsl", "-o", "out2", "--targets", "msl", "--no-msl-check", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    assert (tmp_path / "out2" / "cube" / "fragment.msl.metal").is_file()
+    assert (tmp_path / "out2" / "cube.frag.metal").is_file()
     r = prism("compile", "cube.glsl", "-o", "out3", "--targets", "msl", cwd=tmp_path, env={"PRISM_CLANG": "no-such"})
     assert r.returncode == 0, r.stderr   # no clang: no check, the compile goes on
 
@@ -252,7 +252,7 @@ def test_rejected_msl_is_located_at_the_emitted_and_the_source_line():
     d = exc.value.diagnostics[0]
     source_line = next(i for i, line in enumerate(CUBE.read_text().splitlines(), 1) if "normalize(v_normal)" in line)
     assert (Path(d.file).name, d.line) == ("cube.glsl", source_line)
-    assert "cube/fragment.msl.metal:31:16: no matching function for call to 'normalize'" in d.message
+    assert "cube.frag.metal:31:16: no matching function for call to 'normalize'" in d.message
 
 
 def test_probe_and_clear(tmp_path):

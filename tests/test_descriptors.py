@@ -74,7 +74,7 @@ def test_cube_vulkan(cube):
     assert d["depthStencilState"] == {"depthTestEnable": True, "depthWriteEnable": True,
                                       "depthCompareOp": "VK_COMPARE_OP_LESS"}
     assert d["renderTargets"]["colorFormats"] == ["VK_FORMAT_R8G8B8A8_UNORM"]
-    assert d["shaders"]["vertex"] == {"file": "cube/vertex.spirv.spv", "entry": "main"}
+    assert d["shaders"]["vertex"] == {"file": "cube.vert.spv", "entry": "main"}
 
 
 def test_cube_webgpu(cube):
@@ -148,10 +148,10 @@ def test_schemas_catch_wrong_enums_and_missing_keys(cube):
 def test_artifact_directory_and_load(cube, tmp_path):
     cube.write(tmp_path / "out")
     manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())
-    assert manifest["programs"]["cube"]["descriptors"]["gl"] == "cube/pipeline.gl.json"
+    assert manifest["programs"]["cube"]["descriptors"]["gl"] == "cube.pipeline.gl.json"
     for api in ("vulkan", "webgpu", "metal", "gl"):
         assert load_descriptor(tmp_path / "out", api) == cube.programs["cube"].descriptors[api]
-        assert load_descriptor(tmp_path / "out" / "cube" / f"pipeline.{api}.json", api)["program" if api in ("vulkan", "gl")
+        assert load_descriptor(tmp_path / "out" / f"cube.pipeline.{api}.json", api)["program" if api in ("vulkan", "gl")
                                                                                else "label"] == "cube"
 
 
@@ -162,8 +162,8 @@ def test_artifact_directory_and_load(cube, tmp_path):
 
 VK_EXPECTED = {
     "program": "instanced",
-    "shaders": {"vertex": {"file": "instanced/vertex.spirv.spv", "entry": "main"},
-                "fragment": {"file": "instanced/fragment.spirv.spv", "entry": "main"}},
+    "shaders": {"vertex": {"file": "instanced.vert.spv", "entry": "main"},
+                "fragment": {"file": "instanced.frag.spv", "entry": "main"}},
     "vertexInputState": {
         "bindings": [{"binding": 0, "stride": 20, "inputRate": "VK_VERTEX_INPUT_RATE_VERTEX"},
                      {"binding": 1, "stride": 16, "inputRate": "VK_VERTEX_INPUT_RATE_INSTANCE"}],
@@ -224,14 +224,14 @@ WEBGPU_EXPECTED = {
               "resources": [{"name": "Params", "kind": "uniform_blocks", "group": 0, "binding": 0},
                             {"name": "tex", "kind": "textures", "group": 1, "binding": 0},
                             {"name": "smp", "kind": "samplers", "group": 1, "binding": 32}],
-              "shaders": {"wgsl": {"vertex": {"file": "instanced/vertex.wgsl.wgsl", "entry": "main"},
-                                   "fragment": {"file": "instanced/fragment.wgsl.wgsl", "entry": "main"}}}},
+              "shaders": {"wgsl": {"vertex": {"file": "instanced.vert.wgsl", "entry": "main"},
+                                   "fragment": {"file": "instanced.frag.wgsl", "entry": "main"}}}},
 }
 
 METAL_EXPECTED = {
     "label": "instanced", "functions": {"vertex": "main0", "fragment": "main0"},
-    "shaders": {"vertex": {"file": "instanced/vertex.msl.metal", "entry": "main0"},
-                "fragment": {"file": "instanced/fragment.msl.metal", "entry": "main0"}},
+    "shaders": {"vertex": {"file": "instanced.vert.metal", "entry": "main0"},
+                "fragment": {"file": "instanced.frag.metal", "entry": "main0"}},
     "vertexDescriptor": {
         "attributes": [
             {"index": 0, "format": "MTLVertexFormatFloat3", "offset": 0, "bufferIndex": 8, "name": "position"},

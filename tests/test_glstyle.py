@@ -205,7 +205,7 @@ def test_tampered_gl_output_fails_its_cells(tmp_path):
 
     art = tmp_path / "art"
     compile_to_dir([str(GL / "lit.vs"), str(GL / "lit.fs")], str(art), CompileOptions())
-    p = art / "lit" / "fragment.glsl330.glsl"
+    p = art / "lit.frag.glsl330.glsl"
     code = p.read_text()
     new = code.replace("FragColor = vec4(diffuse * objectColor, 1.0);",
                        "FragColor = vec4(diffuse * objectColor.bgr, 1.0);")
@@ -442,7 +442,7 @@ _VS = "#version 330 core\nlayout(location=0) in vec3 aPos;\nout vec3 v;\nvoid ma
     (_VS.replace("out vec3 v;", "out B { vec3 q; } b;").replace("v = aPos", "b.q = aPos"),
      "#version 330 core\nin B { vec3 q; } bi;\nout vec4 c;\nvec4 f(B x) { return vec4(1); }\n"
      "void main() { c = vec4(bi.q, 1.0) + f(bi); }\n", "x.fs:5:39", "interface block instance 'bi' is used as a whole"),
-    ("", None, "x.vs:0:0", "file is empty"),
+    ("", None, "x.vs", "file is empty"),
     (_VS, "#version 330 core\nsubroutine vec4 shade();\nout vec4 c;\nvoid main() { c = vec4(1); }\n", "x.fs:2:1",
      "subroutine uniforms have no SPIR-V equivalent, so no target can express them"),
     (_VS, "#version 330 core\nout vec4 c;\nvoid main() {\n  gl_FragColor = vec4(1);\n}\n", "x.fs:4:3",
@@ -489,7 +489,7 @@ def test_cli_compile_pair_and_stem_from_a_temporary_directory(tmp_path):
         shutil.copy(GL / f, tmp_path / f)
     r = prism("compile", "lit.vs", "lit.fs", "-o", "out", "-q", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    assert (tmp_path / "out" / "lit" / "fragment.glsl330.glsl").exists()
+    assert (tmp_path / "out" / "lit.frag.glsl330.glsl").exists()
     r = prism("compile", "lit.vs", "-o", "out2", "--targets", "glsl330", "--gl-uniforms", "blocks", "-q",
               cwd=tmp_path)
     assert r.returncode == 0, r.stderr
@@ -519,7 +519,7 @@ def test_cli_geometry_for_wgsl_is_a_located_error(tmp_path):
     assert "normal_visualization.gs:1:1: error: target essl300 cannot express geometry shaders" in r.stderr, r.stderr
     r = prism("compile", "normal_visualization.vs", "--targets", "spirv,glsl330", "-o", "out", "-q", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    assert (tmp_path / "out" / "normal_visualization" / "geometry.glsl330.glsl").exists()
+    assert (tmp_path / "out" / "normal_visualization.geom.glsl330.glsl").exists()
 
 
 def test_cli_validate_pair(tmp_path):

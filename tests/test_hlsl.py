@@ -134,11 +134,11 @@ def test_cli_compile_writes_hlsl_and_d3d12_descriptor(tmp_path):
     r = prism("compile", "cube.glsl", "--targets", "hlsl5,hlsl6", "-o", "out", "--codegen", "c,python", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     out = tmp_path / "out"
-    assert (out / "cube" / "vertex.hlsl5.hlsl").read_text().startswith("cbuffer Scene")
-    assert (out / "cube" / "fragment.hlsl6.hlsl").is_file()
+    assert (out / "cube.vert.hlsl5.hlsl").read_text().startswith("cbuffer Scene")
+    assert (out / "cube.frag.hlsl6.hlsl").is_file()
     manifest = json.loads((out / "manifest.json").read_text())
-    assert manifest["programs"]["cube"]["descriptors"] == {"d3d12": "cube/pipeline.d3d12.json"}
-    assert manifest["programs"]["cube"]["targets"]["hlsl5"]["vertex"] == {"file": "cube/vertex.hlsl5.hlsl",
+    assert manifest["programs"]["cube"]["descriptors"] == {"d3d12": "cube.pipeline.d3d12.json"}
+    assert manifest["programs"]["cube"]["targets"]["hlsl5"]["vertex"] == {"file": "cube.vert.hlsl5.hlsl",
                                                                          "entry": "main"}
     assert "#define CUBE_SCENE_HLSL_REGISTER 0" in (out / "cube_uniforms.h").read_text()
     assert "SCENE_HLSL_REGISTER = 0" in (out / "cube_uniforms.py").read_text()
@@ -264,18 +264,18 @@ def _edit(path: Path, old: str, new: str, count: int = 1) -> None:
 
 def _tamper_register(art):
     # The cube's cbuffer moved to b1: not in the root signature (D3D12 fails the pipeline).
-    _edit(art / "cube" / "vertex.hlsl5.hlsl", "register(b0)", "register(b1)")
+    _edit(art / "cube.vert.hlsl5.hlsl", "register(b0)", "register(b1)")
 
 
 def _tamper_semantic_index(art):
-    p = art / "cube" / "vertex.hlsl6.hlsl"
+    p = art / "cube.vert.hlsl6.hlsl"
     _edit(p, "float3 position : TEXCOORD0;", "float3 position : TEXCOORD@;")
     _edit(p, "float3 normal : TEXCOORD1;", "float3 normal : TEXCOORD0;")
     _edit(p, "TEXCOORD@", "TEXCOORD1")
 
 
 def _descriptor(art, mutate):
-    p = art / "cube" / "pipeline.d3d12.json"
+    p = art / "cube.pipeline.d3d12.json"
     d = json.loads(p.read_text())
     mutate(d)
     p.write_text(json.dumps(d))
@@ -324,7 +324,7 @@ def test_wrong_register_inside_the_root_signature_renders_wrong(tmp_path):
     src = SHADERS / "multi_block.glsl"
     art = tmp_path / "art"
     compile_to_dir([str(src)], str(art), CompileOptions(targets=["spirv", "hlsl5", "hlsl6"]))
-    p = art / "multi_block" / "vertex.hlsl5.hlsl"
+    p = art / "multi_block.vert.hlsl5.hlsl"
     text = p.read_text()
     assert "register(b0)" in text and "register(b1)" in text
     p.write_text(text.replace("register(b0)", "register(B)").replace("register(b1)", "register(b0)")
@@ -342,13 +342,13 @@ def _drop_input_element(art):
 
 
 @pytest.mark.parametrize("tamper,targets,message", [
-    (lambda art: _edit(art / "cube" / "fragment.hlsl5.hlsl", "float3 v_world : TEXCOORD1;",
+    (lambda art: _edit(art / "cube.frag.hlsl5.hlsl", "float3 v_world : TEXCOORD1;",
                        "float3 v_world : TEXCOORD7;"),
      {"hlsl5"}, "pixel shader input 'v_world' (TEXCOORD7) is not written by the vertex shader"),
     (_drop_input_element, {"hlsl5", "hlsl6"},
      "vertex shader input 'normal' (TEXCOORD1) has no element in the input layout of pipeline.d3d12.json"),
-    (lambda art: _edit(art / "cube" / "vertex.hlsl6.hlsl", "vert_main();", "vert_main(;"),
-     {"hlsl6"}, "glslang's HLSL front end rejected vertex.hlsl6.hlsl: "),
+    (lambda art: _edit(art / "cube.vert.hlsl6.hlsl", "vert_main();", "vert_main(;"),
+     {"hlsl6"}, "glslang's HLSL front end rejected cube.vert.hlsl6.hlsl: "),
 ], ids=["pixel-input-not-written", "input-without-element", "hlsl-syntax"])
 def test_d3d12_pipeline_errors_are_reported_per_cell(artifacts, tmp_path, tamper, targets, message):
     art = tmp_path / "art"
@@ -409,9 +409,9 @@ def test_push_constants_are_root_constants_and_render(tmp_path):
     prog = json.loads((tmp_path / "art" / "reflection.json").read_text())["programs"]
     (name, refl), = prog.items()
     assert refl["bindings"]["hlsl5"]["PC"] == {"register": "b1", "space": 0, "root_constants": True}
-    code = (tmp_path / "art" / name / "vertex.hlsl6.hlsl").read_text()
+    code = (tmp_path / "art" / f"{name}.vert.hlsl6.hlsl").read_text()
     assert "cbuffer PC : register(b1, space0)" in code and "cbuffer U : register(b0, space0)" in code
-    d = json.loads((tmp_path / "art" / name / "pipeline.d3d12.json").read_text())
+    d = json.loads((tmp_path / "art" / f"{name}.pipeline.d3d12.json").read_text())
     assert {"ParameterType": "D3D12_ROOT_PARAMETER_TYPE_32BIT_CONSTANTS",
             "Constants": {"ShaderRegister": 1, "RegisterSpace": 0, "Num32BitValues": 5},
             "ShaderVisibility": "D3D12_SHADER_VISIBILITY_ALL", "name": "PC"} in d["RootSignature"]["Parameters"]

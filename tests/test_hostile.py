@@ -147,11 +147,11 @@ def test_04_include_block_is_expanded_once_per_stage(tmp_path):
 def test_05_sparse_device_and_fifo_sources_are_refused(tmp_path):
     with open(tmp_path / "sparse.glsl", "wb") as f:
         f.truncate(3 << 30)
-    fails_at(compile_here(tmp_path, "sparse.glsl", "-o", "out"), "sparse.glsl:0:0", "3221225472 bytes")
+    fails_at(compile_here(tmp_path, "sparse.glsl", "-o", "out"), "sparse.glsl", "3221225472 bytes")
     os.symlink("/dev/zero", tmp_path / "zero.glsl")
-    fails_at(compile_here(tmp_path, "zero.glsl", "-o", "out"), "zero.glsl:0:0", "not a regular file")
+    fails_at(compile_here(tmp_path, "zero.glsl", "-o", "out"), "zero.glsl", "not a regular file")
     os.mkfifo(tmp_path / "fifo.glsl")
-    fails_at(compile_here(tmp_path, "fifo.glsl", "-o", "out", timeout=60), "fifo.glsl:0:0", "FIFO")
+    fails_at(compile_here(tmp_path, "fifo.glsl", "-o", "out", timeout=60), "fifo.glsl", "FIFO")
     (tmp_path / "inc.glsl").write_text("@include zero.glsl\n" + SIMPLE)
     fails_at(compile_here(tmp_path, "inc.glsl", "-o", "out"), "inc.glsl:1:10")
 
@@ -249,10 +249,10 @@ def test_08_depfile_naming_a_directory_is_refused_before_anything_is_written(tmp
     before = {p.name: p.stat().st_mtime_ns for p in (tmp_path / "out").rglob("*")}
     (tmp_path / "dep").mkdir()
     r = compile_here(tmp_path, "s.glsl", "-o", "out", "--depfile", "dep", "--targets", "spirv")
-    fails_at(r, "dep:0:0", "depfile 'dep'", "not a regular file")
+    fails_at(r, "dep", "depfile 'dep'", "not a regular file")
     assert {p.name: p.stat().st_mtime_ns for p in (tmp_path / "out").rglob("*")} == before
     r = compile_here(tmp_path, "s.glsl", "-o", "out", "--depfile", "out", "--targets", "spirv")
-    fails_at(r, "out:0:0", "depfile 'out'")
+    fails_at(r, "out", "depfile 'out'")
     assert {p.name: p.stat().st_mtime_ns for p in (tmp_path / "out").rglob("*")} == before
 
 
@@ -261,16 +261,16 @@ def test_08_depfile_naming_a_directory_is_refused_before_anything_is_written(tmp
 def test_09_output_never_replaces_what_prism_did_not_create(tmp_path):
     (tmp_path / "s.glsl").write_text(SIMPLE)
     (tmp_path / "file").write_text("precious")
-    fails_at(compile_here(tmp_path, "s.glsl", "-o", "file"), "file:0:0", "is a file")
+    fails_at(compile_here(tmp_path, "s.glsl", "-o", "file"), "file", "is a file")
     assert (tmp_path / "file").read_text() == "precious"
     os.mkfifo(tmp_path / "fifo")
-    fails_at(compile_here(tmp_path, "s.glsl", "-o", "fifo"), "fifo:0:0", "not a directory")
+    fails_at(compile_here(tmp_path, "s.glsl", "-o", "fifo"), "fifo", "not a directory")
     assert stat.S_ISFIFO(os.lstat(tmp_path / "fifo").st_mode)
     os.symlink("/dev/null", tmp_path / "null")
-    fails_at(compile_here(tmp_path, "s.glsl", "-o", "null"), "null:0:0", "symlink")
+    fails_at(compile_here(tmp_path, "s.glsl", "-o", "null"), "null", "symlink")
     (tmp_path / "mine").mkdir()
     (tmp_path / "mine" / "notes.txt").write_text("mine")
-    fails_at(compile_here(tmp_path, "s.glsl", "-o", "mine"), "mine:0:0", "holds files Prism did not write")
+    fails_at(compile_here(tmp_path, "s.glsl", "-o", "mine"), "mine", "holds files Prism did not write")
     assert (tmp_path / "mine" / "notes.txt").read_text() == "mine"
     (tmp_path / "empty").mkdir()
     assert compile_here(tmp_path, "s.glsl", "-o", "empty", "--targets", "spirv").returncode == 0
@@ -285,7 +285,7 @@ def test_09_an_output_written_before_markers_is_still_prisms(tmp_path):
     assert (tmp_path / "out" / ".prism-output").exists()
     (tmp_path / "fake").mkdir()
     (tmp_path / "fake" / "manifest.json").write_text('{"schema": "someone-else/1"}')
-    fails_at(compile_here(tmp_path, "s.glsl", "-o", "fake"), "fake:0:0", "holds files Prism did not write")
+    fails_at(compile_here(tmp_path, "s.glsl", "-o", "fake"), "fake", "holds files Prism did not write")
 
 
 def _modes(d: Path) -> set[tuple[str, int]]:
@@ -324,7 +324,7 @@ def test_10_out_and_cache_must_be_inside_the_project(tmp_path, key, value, words
     (tmp_path / "p" / "keep.txt").write_text("keep")
     r = prism("build", cwd=proj)
     assert r.returncode == 1 and "Traceback" not in r.stderr and words in r.stderr, r.stderr
-    assert r.stderr.startswith(f"{proj / 'pyproject.toml'}:0:0: error: ")
+    assert r.stderr.startswith(f"{proj / 'pyproject.toml'}: error: ")
     r = prism("build", "--clean", cwd=proj)
     assert r.returncode == 1 and "Traceback" not in r.stderr
     assert (proj / "keep.txt").read_text() == "keep" and (proj / "shaders" / "s.glsl").exists()

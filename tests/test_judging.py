@@ -41,19 +41,19 @@ def gl_blend_source_one(art):
     def edit(d):
         assert d["state"]["glBlendFuncSeparate"][0] == "GL_SRC_ALPHA"
         d["state"]["glBlendFuncSeparate"][0] = "GL_ONE"
-    _json(art / "alpha_blend" / "pipeline.gl.json", edit)
+    _json(art / "alpha_blend.pipeline.gl.json", edit)
 
 
 def gl_blend_off(art):
-    _json(art / "alpha_blend" / "pipeline.gl.json", lambda d: d["state"].update(GL_BLEND=False))
+    _json(art / "alpha_blend.pipeline.gl.json", lambda d: d["state"].update(GL_BLEND=False))
 
 
 def gl_front_face_cw(art):
-    _json(art / "cube" / "pipeline.gl.json", lambda d: d["state"].update(glFrontFace="GL_CW"))
+    _json(art / "cube.pipeline.gl.json", lambda d: d["state"].update(glFrontFace="GL_CW"))
 
 
 def diffuse_x102_on_glsl330(art):
-    p = art / "cube" / "fragment.glsl330.glsl"
+    p = art / "cube.frag.glsl330.glsl"
     code = p.read_text()
     new = re.sub(r"\+ diffuse\)", "+ diffuse * 1.02)", code, count=1)
     assert new != code
@@ -64,7 +64,7 @@ def webgpu_depth_always(art):
     def edit(d):
         assert d["depthStencil"]["depthCompare"] == "less"
         d["depthStencil"]["depthCompare"] = "always"
-    _json(art / "overlap" / "pipeline.webgpu.json", edit)
+    _json(art / "overlap.pipeline.webgpu.json", edit)
 
 
 def moved_uniform_offset_in_reflection(art):

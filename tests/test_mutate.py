@@ -25,8 +25,8 @@ def test_the_mutants_of_a_program(tmp_path):
     # a mutant is a copy of the artifacts with one field changed; the original is untouched
     m = next(m for m in ms if m.field == "rasterizationState.frontFace")
     mutate._materialise(tmp_path / "art", m, tmp_path / "mutant")
-    orig = json.loads((tmp_path / "art" / "cube" / "pipeline.vulkan.json").read_text())
-    new = json.loads((tmp_path / "mutant" / "cube" / "pipeline.vulkan.json").read_text())
+    orig = json.loads((tmp_path / "art" / "cube.pipeline.vulkan.json").read_text())
+    new = json.loads((tmp_path / "mutant" / "cube.pipeline.vulkan.json").read_text())
     assert orig["rasterizationState"]["frontFace"] != new["rasterizationState"]["frontFace"]
     assert {k: v for k, v in orig.items() if k != "rasterizationState"} == \
         {k: v for k, v in new.items() if k != "rasterizationState"}
@@ -40,7 +40,7 @@ def test_depth_state_survives_on_the_cube_and_is_detected_by_the_crossing_quads(
         shutil.copy(SHADERS / f"{name}.scene.toml", tmp_path)
     r = prism("validate", "--mutate", "cube.glsl", "--renderers", "lavapipe", cwd=tmp_path, timeout=600)
     assert r.returncode == 1, r.stdout + r.stderr
-    assert "survived: cube/pipeline.vulkan.json:depthStencilState.depthCompareOp" in r.stdout
+    assert "survived: cube.pipeline.vulkan.json:depthStencilState.depthCompareOp" in r.stdout
     assert "unproven: vulkan depthStencilState.depthCompareOp" in r.stdout
     r = prism("validate", "--mutate", "depth_overlap.glsl", "--renderers", "lavapipe", cwd=tmp_path, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr

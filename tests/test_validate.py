@@ -80,7 +80,7 @@ def test_untouched_cube_passes_on_every_renderer(artifacts, tmp_path):
 
 
 def _tamper_wgsl_lighting(art):
-    p = art / "cube" / "fragment.wgsl.wgsl"
+    p = art / "cube.frag.wgsl"
     code = p.read_text()
     new = re.sub(r"\bdot\(", "-dot(", code, count=1)
     assert new != code
@@ -88,7 +88,7 @@ def _tamper_wgsl_lighting(art):
 
 
 def _tamper_vulkan_offsets(art):
-    p = art / "cube" / "pipeline.vulkan.json"
+    p = art / "cube.pipeline.vulkan.json"
     d = json.loads(p.read_text())
     attrs = d["vertexInputState"]["attributes"]
     attrs[0]["offset"], attrs[1]["offset"] = attrs[1]["offset"], attrs[0]["offset"]
@@ -96,7 +96,7 @@ def _tamper_vulkan_offsets(art):
 
 
 def _tamper_gl_front_face(art):
-    p = art / "cube" / "pipeline.gl.json"
+    p = art / "cube.pipeline.gl.json"
     d = json.loads(p.read_text())
     assert d["state"]["glFrontFace"] == "GL_CCW"
     d["state"]["glFrontFace"] = "GL_CW"
@@ -104,7 +104,7 @@ def _tamper_gl_front_face(art):
 
 
 def _tamper_missing_y_flip(art):
-    p = art / "cube" / "vertex.spirv.spv"
+    p = art / "cube.vert.spv"
     mod = Module.from_bytes(p.read_bytes())
     assert clip_space_fixup(mod, flip_y=True, z=None)  # a second negation undoes Prism's y flip
     p.write_bytes(mod.to_bytes())

@@ -31,7 +31,8 @@ from pathlib import Path
 
 from .mutator import Case
 
-LOCATED = re.compile(r"^(?P<file>[^\n]+?):(?P<line>\d+):(?P<col>\d+): (error|warning|note): ")
+# FILE:LINE:COL, FILE:LINE or FILE alone (a whole-file error has no position)
+LOCATED = re.compile(r"^(?P<file>[^\n]+?)(?::(?P<line>\d+)(?::(?P<col>\d+))?)?: (error|warning|note): ")
 BYTE_DUMP = re.compile(r"\[(?:\d{1,3}, ){16,}")
 CLASSES = ("ok", "error", "panic", "traceback", "byte-dump", "unlocated", "bad-exit", "hang", "sentinel")
 BAD = CLASSES[2:]
@@ -45,7 +46,7 @@ class Outcome:
     rc: int | None
     seconds: float
     rss_mb: float
-    file_level: bool  # a located error at FILE:0:0 (the whole file)
+    file_level: bool  # an error about the whole file (FILE: error: …, no position)
     stderr: str
 
 
@@ -119,7 +120,7 @@ def _child(case: Case, d: Path, budget: float, prefill: bool) -> None:
 
 def _classify(case: Case, rc: int | None, stderr: str, hung: bool, sentinels_ok: bool) -> tuple[str, bool]:
     lines = [ln for ln in stderr.splitlines() if ln.strip()]
-    file_level = any((m := LOCATED.match(ln)) and m.group("line") == "0" for ln in lines)
+    file_level = any((m := LOCATED.match(ln)) and m.group("line") is None for ln in lines)
     if hung:
         return "hang", file_level
     if not sentinels_ok:
@@ -199,12 +200,13 @@ def run(cases: list[Case], workdir: Path, *, jobs: int = 2, budget: float = 10.0
 def table(outcomes: list[Outcome]) -> str:
     """The summary: count per class, file-level errors, peak RSS, slowest case."""
     rows = [("class", "count")] + [(k, str(sum(o.klass == k for o in outcomes))) for k in CLASSES]
-    rows.append(("(errors at FILE:0:0)", str(sum(o.file_level for o in outcomes))))
+    rows.append(("(whole-file errors, FILE: error:)", str(sum(o.file_level for o in outcomes))))
     kinds: dict[str, int] = {}
     for o in outcomes:
         if o.file_level:
-            first = next((ln for ln in o.stderr.splitlines() if ":0:0: " in ln), "")
-            words = first.split(":0:0: ", 1)[-1].replace("error: ", "").split(":")[0].split("(")[0][:40].strip()
+            first = next((ln for ln in o.stderr.splitlines()
+                          if (m := LOCATED.match(ln)) and m.group("line") is None), "")
+            words = first.split(": error: ", 1)[-1].split(":")[0].split("(")[0][:40].strip()
             kinds[words] = kinds.get(words, 0) + 1
     for words, n in sorted(kinds.items(), key=lambda kv: -kv[1])[:6]:
         rows.append((f"  0:0 '{words}'", str(n)))

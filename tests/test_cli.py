@@ -1,0 +1,338 @@
+"""The command line as glslc / naga users type it (issue 17): -MD/-MF, --target-env, -S, stdin, .spv-free
+`-o FILE`, readable diagnostics (caret, colour, no `:0:0`, every error, did-you-mean, one JSON document),
+exit 2 for a crash of Prism, help on every option, output names that do not repeat the target.
+
+Every CLI case runs from a temporary directory with relative paths."""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pty
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pytest
+
+from .conftest import ROOT, SHADERS, prism
+
+FRAG = """\
+#version 450
+layout(location = 0) out vec4 color;
+void main() {
+    color = vec4(nope, 1.0);
+}
+"""
+GOOD_FRAG = "#version 450\nlayout(location = 0) out vec4 color;\nvoid main() { color = vec4(1.0, 0.5, 0.25, 1.0); }\n"
+TWO_ERRORS = """\
+@vs vs
+in vec3 position;
+void main() {
+    gl_Position = vec4(position, 1.0) + bad_vs;
+}
+@end
+@include inc.glsl
+@fs fs
+@include_block helper
+out vec4 frag_color;
+void main() { frag_color = helper(); }
+@end
+@program p vs fs
+"""
+INC = "@block helper\nvec4 helper() { return vec4(bad_inc); }\n@end\n"
+
+
+def _here(tmp_path, *args, **kw):
+    return prism(*args, cwd=tmp_path, **kw)
+
+
+# ---- terminal diagnostics --------------------------------------------------------------------------
+
+def test_piped_diagnostic_is_one_plain_line_with_the_exact_column(tmp_path):
+    (tmp_path / "bad.frag").write_text(FRAG)
+    r = _here(tmp_path, "compile", "bad.frag", "-o", "out")
+    assert r.returncode == 1
+    assert r.stderr == "bad.frag:4:18: error: 'nope': undeclared identifier\n"
+    assert not (tmp_path / "out").exists()
+
+
+def test_color_always_shows_ansi_colour_the_source_line_and_a_caret(tmp_path):
+    (tmp_path / "bad.frag").write_text(FRAG)
+    r = _here(tmp_path, "compile", "bad.frag", "-o", "out", "--color", "always")
+    assert r.returncode == 1
+    assert r.stderr == (
+        "\x1b[1mbad.frag:4:18:\x1b[0m \x1b[1;31merror:\x1b[0m \x1b[1m'nope': undeclared identifier\x1b[0m\n"
+        " \x1b[1;34m4 |\x1b[0m     color = vec4(nope, 1.0);\n"
+        " \x1b[1;34m  |\x1b[0m                  \x1b[1;32m^\x1b[0m\n")
+    caret_line = r.stderr.splitlines()[2]
+    assert caret_line.index("\x1b[1;32m^") - caret_line.index("\x1b[0m") - len("\x1b[0m ") == 17  # under 'n'
+
+
+def test_a_terminal_gets_the_caret_and_no_color_respects_NO_COLOR(tmp_path):
+    (tmp_path / "bad.frag").write_text(FRAG)
+    master, slave = pty.openpty()
+    env = dict(os.environ, PYTHONPATH=str(ROOT), PRISM_NO_DAEMON="1", NO_COLOR="1")
+    p = subprocess.run([sys.executable, "-m", "toolchain.cli", "compile", "bad.frag", "-o", "out"], cwd=tmp_path,
+                       stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave, env=env, timeout=120)
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            b = os.read(master, 4096)
+        except OSError:
+            break
+        if not b:
+            break
+        chunks.append(b)
+    os.close(master)
+    text = b"".join(chunks).decode().replace("\r\n", "\n")
+    assert p.returncode == 1
+    assert text == ("bad.frag:4:18: error: 'nope': undeclared identifier\n"
+                    " 4 |     color = vec4(nope, 1.0);\n"
+                    "   |                  ^\n")
+
+
+def test_every_error_of_a_file_and_include_columns(tmp_path):
+    """Both stages' errors, not only the first; columns exact in the main file and in the include."""
+    (tmp_path / "two.glsl").write_text(TWO_ERRORS)
+    (tmp_path / "inc.glsl").write_text(INC)
+    r = _here(tmp_path, "compile", "two.glsl", "-o", "out")
+    assert r.returncode == 1
+    assert r.stderr == ("two.glsl:4:41: error: 'bad_vs': undeclared identifier\n"
+                        "inc.glsl:2:29: error: 'bad_inc': undeclared identifier\n")
+
+
+def test_no_zeros_when_there_is_no_position(tmp_path):
+    r = _here(tmp_path, "compile", "missing.glsl", "-o", "out")
+    assert r.returncode == 1 and r.stderr == "missing.glsl: error: cannot read file: No such file or directory\n"
+    r = _here(tmp_path, "compile", "missing.glsl", "-o", "out", "--errfmt", "msvc")
+    assert r.stderr == "missing.glsl: error: cannot read file: No such file or directory\n"
+
+
+def test_did_you_mean_for_targets_target_envs_and_keys(tmp_path):
+    (tmp_path / "a.frag").write_text(GOOD_FRAG)
+    r = _here(tmp_path, "compile", "a.frag", "--targets", "wgls", "-o", "out")
+    assert r.returncode == 1
+    assert r.stderr.startswith("prism: error: unknown target 'wgls' (did you mean `wgsl`?) (known: "), r.stderr
+    r = _here(tmp_path, "compile", "a.frag", "--target-env", "vulkan1.22", "-o", "out")
+    assert r.returncode == 1 and "unknown --target-env 'vulkan1.22' (did you mean `vulkan1.2`?)" in r.stderr
+    (tmp_path / "pyproject.toml").write_text('[tool.prism]\nsources = ["*.frag"]\ntargest = ["wgsl"]\n')
+    r = _here(tmp_path, "build")
+    assert r.returncode == 1
+    assert "[tool.prism]: unknown key 'targest' (did you mean `targets`?)" in r.stderr, r.stderr
+    from toolchain.errors import PrismError
+    from toolchain.render.scene import load_scene
+
+    scene = tmp_path / "s.scene.toml"
+    scene.write_text(SHADERS.joinpath("cube.scene.toml").read_text().replace("resolution =", "resolutoin ="))
+    with pytest.raises(PrismError) as exc:
+        load_scene(scene)
+    assert "unknown key `resolutoin` (did you mean `resolution`?)" in str(exc.value)
+
+
+def test_unclear_flags_get_clear_messages(tmp_path):
+    (tmp_path / "a.frag").write_text(GOOD_FRAG)
+    r = _here(tmp_path, "compile", "a.frag", "-O3")
+    assert r.returncode == 2 and "-O3 is not an optimization level of Prism: use -O" in r.stderr
+    r = _here(tmp_path, "compile", "a.frag", "--msl-version", "9.9")
+    assert r.returncode == 2 and "invalid choice: '9.9'" in r.stderr and "'2.1'" in r.stderr and "'3.2'" in r.stderr
+    assert not (tmp_path / "build").exists()
+
+
+def test_every_option_of_every_subcommand_has_help():
+    from toolchain.cli import build_parser
+
+    missing = []
+    parser = build_parser()
+    subs = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+    for sub in subs:
+        for name, p in sub.choices.items():
+            for action in p._actions:
+                if action.help is None or (not action.help.strip()):
+                    missing.append(f"{name} {'/'.join(action.option_strings) or action.dest}")
+    assert not missing, missing
+
+
+# ---- --errfmt json -----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("daemon", [False, True])
+def test_errfmt_json_is_one_document_with_and_without_the_server(tmp_path, daemon):
+    (tmp_path / "bad.frag").write_text(FRAG)
+    (tmp_path / "a.frag").write_text(GOOD_FRAG)
+    env, run = {}, None
+    if daemon:
+        run = Path(tempfile.mkdtemp(prefix="prc", dir="/tmp"))  # short: AF_UNIX socket paths are limited
+        env = {"PRISM_NO_DAEMON": "0", "XDG_RUNTIME_DIR": str(run), "PRISM_DAEMON_IDLE": "20"}
+        assert _here(tmp_path, "compile", "a.frag", "-o", "warmup", env=env).returncode == 0
+        for _ in range(100):
+            if list(run.glob("prism-*/compile-*.sock")):
+                break
+            time.sleep(0.1)
+        assert list(run.glob("prism-*/compile-*.sock")), "no compile server was started"
+        time.sleep(0.5)
+    outs = {}
+    for colour in ("never", "always"):
+        r = _here(tmp_path, "compile", "bad.frag", "-o", "out", "--errfmt", "json", "--color", colour, env=env)
+        assert r.returncode == 1
+        doc = json.loads(r.stderr)  # the whole stream: nothing but one JSON document
+        assert doc == {"diagnostics": [{"file": "bad.frag", "line": 4, "col": 18,
+                                        "message": "'nope': undeclared identifier", "severity": "error"}]}
+        outs[colour] = r.stderr
+    r = _here(tmp_path, "compile", "a.frag", "-o", "good", "--errfmt", "json", env=env)
+    assert r.returncode == 0 and r.stdout == ""
+    doc = json.loads(r.stderr)
+    assert doc["diagnostics"] == [] and doc["summary"].startswith("prism: a.frag: 1 program(s)")
+    # The same diagnostics as text, with and without the server.
+    r = _here(tmp_path, "compile", "bad.frag", "-o", "out", env=env)
+    assert r.stderr == "bad.frag:4:18: error: 'nope': undeclared identifier\n"
+
+
+# ---- a crash of Prism itself ---------------------------------------------------------------------------
+
+def test_a_crash_of_prism_exits_2_and_says_it_is_a_bug(tmp_path):
+    """A target profile without `emitter` is a KeyError inside Prism, not a shader error."""
+    broken = tmp_path / "targets"
+    broken.mkdir()
+    (broken / "x.toml").write_text('name = "x"\nextension = "x"\n')
+    (tmp_path / "a.frag").write_text(GOOD_FRAG)
+    env = {"PRISM_TARGETS_DIR": str(broken), "TMPDIR": str(tmp_path)}
+    r = _here(tmp_path, "compile", "a.frag", "-o", "out", env=env)
+    assert r.returncode == 2, r.stderr
+    lines = r.stderr.splitlines()
+    assert len(lines) == 1 and "Traceback" not in r.stderr
+    assert lines[0].startswith("prism: error: internal error in 'prism compile' (a bug in Prism, not in your "
+                               "shader): KeyError: 'emitter' (traceback saved to ")
+    saved = Path(lines[0].split("traceback saved to ", 1)[1].split(";", 1)[0])
+    assert saved.parent == tmp_path and "KeyError: 'emitter'" in saved.read_text()
+    assert "PRISM_TRACEBACK=1 prints it" in lines[0]
+    r = _here(tmp_path, "compile", "a.frag", "-o", "out", env={**env, "PRISM_TRACEBACK": "1"})
+    assert r.returncode == 2 and "Traceback (most recent call last)" in r.stderr
+    r = _here(tmp_path, "compile", "a.frag", "-o", "out", "--errfmt", "json", env=env)
+    assert r.returncode == 2 and "KeyError" in json.loads(r.stderr)["diagnostics"][0]["message"]
+
+
+# ---- flags glslc users type ---------------------------------------------------------------------------
+
+def test_md_mf_and_depfile_share_one_implementation(tmp_path):
+    (tmp_path / "a.frag").write_text(GOOD_FRAG)
+    r = _here(tmp_path, "compile", "a.frag", "-o", "out", "-MD")
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "out.d").read_text() == f"out/manifest.json: \\\n  {tmp_path / 'a.frag'}\n"
+    r = _here(tmp_path, "compile", "a.frag", "-o", "out", "-MD", "-MF", "deps/a.d")
+    assert r.returncode == 0 and (tmp_path / "deps/a.d").read_text() == (tmp_path / "out.d").read_text()
+    r = _here(tmp_path, "compile", "a.frag", "-o", "out", "--depfile", "x.d", "-MF", "y.d")
+    assert r.returncode == 1 and r.stderr == "prism: error: --depfile 'x.d' and -MF 'y.d' name two different depfiles\n"
+    r = _here(tmp_path, "compile", "a.frag", "-o", "a.spv", "-MD")
+    assert r.returncode == 0 and (tmp_path / "a.spv.d").read_text() == f"a.spv: \\\n  {tmp_path / 'a.frag'}\n"
+
+
+def test_target_env_selects_targets_and_versions(tmp_path):
+    (tmp_path / "a.frag").write_text(GOOD_FRAG)
+    r = _here(tmp_path, "compile", "a.frag", "-o", "out", "--target-env", "vulkan1.2", "--target-env=webgpu")
+    assert r.returncode == 0, r.stderr
+    m = json.loads((tmp_path / "out/manifest.json").read_text())
+    assert m["targets"] == ["spirv", "wgsl"]
+    assert (m["options"]["vulkan_version"], m["options"]["spirv_version"]) == ("1.2", "1.5")
+    spv = (tmp_path / "out" / m["programs"]["a"]["targets"]["spirv"]["fragment"]["file"]).read_bytes()
+    assert spv[4:8] == bytes([0, 5, 1, 0])  # the SPIR-V header's version word: 1.5
+    r = _here(tmp_path, "compile", "a.frag", "-o", "gl", "--target-env", "opengl,metal", "--spirv-version", "1.0")
+    assert r.returncode == 0, r.stderr
+    m = json.loads((tmp_path / "gl/manifest.json").read_text())
+    assert m["targets"] == ["glsl450", "msl"]
+    r = _here(tmp_path, "compile", "--help")
+    assert "vulkan1.2 -> spirv" in " ".join(r.stdout.split()) and "webgpu -> wgsl" in r.stdout
+
+
+def test_stage_flag_for_other_suffixes(tmp_path):
+    (tmp_path / "shader.glsl").write_text(GOOD_FRAG)
+    for flag in (["-S", "frag"], ["-fshader-stage=fragment"]):
+        r = _here(tmp_path, "compile", "shader.glsl", *flag, "-o", "out", "--targets", "spirv")
+        assert r.returncode == 0, r.stderr
+        m = json.loads((tmp_path / "out/manifest.json").read_text())
+        assert m["programs"]["shader"]["targets"]["spirv"] == {"fragment": {"file": "shader.frag.spv",
+                                                                            "entry": "main"}}
+    r = _here(tmp_path, "compile", "shader.glsl", "-S", "pixel")
+    assert r.returncode == 2 and "invalid choice: 'pixel'" in r.stderr
+
+
+def test_stdin_source(tmp_path):
+    def run(text, *args):
+        return subprocess.run([sys.executable, "-m", "toolchain.cli", "compile", "-", *args], input=text,
+                              cwd=tmp_path, capture_output=True, text=True, timeout=120,
+                              env=dict(os.environ, PYTHONPATH=str(ROOT), PRISM_NO_DAEMON="1"))
+
+    r = run(GOOD_FRAG, "-S", "frag", "-o", "lit.wgsl")
+    assert r.returncode == 0, r.stderr
+    assert "@fragment" in (tmp_path / "lit.wgsl").read_text()
+    assert r.stderr == "prism: <stdin>: fragment stage (wgsl, entry point main) -> lit.wgsl\n"
+    r = run(FRAG, "-S", "frag", "-o", "bad", "--color", "always")
+    assert r.returncode == 1 and r.stderr.startswith("\x1b[1m<stdin>:4:18:\x1b[0m")
+    assert " \x1b[1;34m4 |\x1b[0m     color = vec4(nope, 1.0);\n" in r.stderr  # the excerpt from stdin's text
+    r = run(GOOD_FRAG, "-o", "x")
+    assert r.returncode == 1 and r.stderr.startswith("<stdin>: error: a source read from standard input needs -S")
+    annotated = (SHADERS / "cube.glsl").read_text()
+    r = run(annotated, "--targets", "spirv")
+    assert r.returncode == 0, r.stderr
+    m = json.loads((tmp_path / "build/stdin/manifest.json").read_text())
+    assert m["source"] == "<stdin>" and "cube" in m["programs"] and m["dependencies"] == []
+
+
+def test_output_file_for_one_target_and_one_stage(tmp_path):
+    (tmp_path / "a.frag").write_text(GOOD_FRAG)
+    r = _here(tmp_path, "compile", "a.frag", "-o", "a.spv")
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "a.spv").read_bytes()[:4] == b"\x03\x02\x23\x07"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.frag", "a.spv"]  # that file, nothing else
+    for out, want in (("a.wgsl", "@fragment"), ("a.msl", "fragment main0_out main0"),
+                      ("a.metal", "fragment main0_out main0")):
+        r = _here(tmp_path, "compile", "a.frag", "-o", out)
+        assert r.returncode == 0 and want in (tmp_path / out).read_text(), r.stderr
+    r = _here(tmp_path, "compile", "a.frag", "-o", "a.glsl", "--targets", "essl300")
+    assert r.returncode == 0 and (tmp_path / "a.glsl").read_text().startswith("#version 300 es")
+    refused = {
+        ("-o", "b.glsl"): "prism: error: -o b.glsl: .glsl is the extension of essl300, glsl330, glsl450: "
+                          "name one with --targets\n",
+        ("-o", "b.spv", "--targets", "wgsl"): "prism: error: -o b.spv: target wgsl writes .wgsl files, not .spv\n",
+        ("-o", "b.spv", "--targets", "spirv,wgsl"): "prism: error: -o b.spv writes one file, so it takes one "
+                                                    "target, not 2 (spirv, wgsl); give -o a directory for several\n",
+        ("-o", "b.spv", "--codegen", "c"): "prism: error: --codegen writes files beside an artifact directory: "
+                                           "give -o a directory, not b.spv\n",
+    }
+    for args, msg in refused.items():
+        r = _here(tmp_path, "compile", "a.frag", *args)
+        assert (r.returncode, r.stderr) == (1, msg)
+    r = _here(tmp_path, "compile", str(SHADERS / "cube.glsl"), "-o", "cube.spv")
+    assert r.returncode == 1
+    assert "-o cube.spv writes one file, but this source has 2 stage outputs (cube: vertex/fragment)" in r.stderr
+    assert not any(p.name.startswith(("b.", "cube")) for p in tmp_path.iterdir())  # nothing half-written
+
+
+def test_output_names_do_not_repeat_the_target(tmp_path):
+    r = _here(tmp_path, "compile", str(SHADERS / "cube.glsl"), "-o", "out")
+    assert r.returncode == 0, r.stderr
+    m = json.loads((tmp_path / "out/manifest.json").read_text())["programs"]["cube"]
+    files = {t: {s: o["file"] for s, o in stages.items()} for t, stages in m["targets"].items()}
+    assert files["spirv"] == {"vertex": "cube.vert.spv", "fragment": "cube.frag.spv"}
+    assert files["wgsl"]["fragment"] == "cube.frag.wgsl" and files["msl"]["vertex"] == "cube.vert.metal"
+    assert files["glsl330"]["vertex"] == "cube.vert.glsl330.glsl"
+    assert files["hlsl6"]["fragment"] == "cube.frag.hlsl6.hlsl"
+    assert m["descriptors"]["vulkan"] == "cube.pipeline.vulkan.json"
+    listed = {f for stages in files.values() for f in stages.values()} | set(m["descriptors"].values())
+    on_disk = {p.name for p in (tmp_path / "out").iterdir()} - {"manifest.json", "reflection.json", ".prism-output"}
+    assert on_disk == listed
+
+
+def test_profiles_with_the_same_file_names_are_refused(tmp_path):
+    targets = tmp_path / "targets"
+    targets.mkdir()
+    for name in ("a", "b"):
+        (targets / f"{name}.toml").write_text(f'name = "{name}"\nemitter = "spirv"\nextension = "spv"\n'
+                                              f'file_tag = ""\n')
+    (tmp_path / "a.frag").write_text(GOOD_FRAG)
+    r = _here(tmp_path, "compile", "a.frag", "-o", "out", env={"PRISM_TARGETS_DIR": str(targets)})
+    assert r.returncode == 1
+    assert r.stderr == (f"{targets / 'b.toml'}: error: target b writes the same file names as a "
+                        f"(file_tag '', extension 'spv')\n")
