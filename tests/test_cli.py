@@ -336,3 +336,43 @@ def test_profiles_with_the_same_file_names_are_refused(tmp_path):
     assert r.returncode == 1
     assert r.stderr == (f"{targets / 'b.toml'}: error: target b writes the same file names as a "
                         f"(file_tag '', extension 'spv')\n")
+
+
+# ---- SPIR-V as a source ---------------------------------------------------------------------------------
+
+def test_spirv_modules_as_a_source_round_trip(tmp_path):
+    """Prism's own spirv outputs compiled again: spirv comes back byte for byte, the fragment stage's other
+    targets are the original compile's; reflection comes from the modules; stage from the entry point."""
+    r = _here(tmp_path, "compile", str(SHADERS / "cube.glsl"), "-o", "orig", "--no-msl-check")
+    assert r.returncode == 0, r.stderr
+    r = _here(tmp_path, "compile", "orig/cube.vert.spv", "orig/cube.frag.spv", "-o", "again", "--no-msl-check")
+    assert r.returncode == 0, r.stderr
+    m = json.loads((tmp_path / "again/manifest.json").read_text())
+    assert set(m["programs"]) == {"cube"} and set(m["programs"]["cube"]["targets"]["wgsl"]) == {"vertex", "fragment"}
+    for name in ("cube.vert.spv", "cube.frag.spv", "cube.frag.wgsl", "cube.frag.glsl330.glsl", "cube.frag.metal",
+                 "cube.frag.hlsl6.hlsl"):
+        assert (tmp_path / "again" / name).read_bytes() == (tmp_path / "orig" / name).read_bytes(), name
+    refl = json.loads((tmp_path / "again/reflection.json").read_text())["programs"]["cube"]
+    orig = json.loads((tmp_path / "orig/reflection.json").read_text())["programs"]["cube"]
+    assert refl["uniform_blocks"] == orig["uniform_blocks"] and refl["vertex_inputs"] == orig["vertex_inputs"]
+    # one module alone: its stage from its entry point, one file out
+    r = _here(tmp_path, "compile", "orig/cube.frag.spv", "-o", "frag.wgsl")
+    assert r.returncode == 0 and r.stderr == "prism: orig/cube.frag.spv: fragment stage (wgsl, entry point main) " \
+                                             "-> frag.wgsl\n"
+
+
+def test_a_bad_spirv_source_is_refused_by_spirv_val_first(tmp_path):
+    r = _here(tmp_path, "compile", str(SHADERS / "cube.glsl"), "-o", "orig", "--targets", "spirv")
+    assert r.returncode == 0, r.stderr
+    data = bytearray((tmp_path / "orig/cube.frag.spv").read_bytes())
+    data[12:16] = (1).to_bytes(4, "little")  # the id bound below the ids used: spirv-val says no
+    (tmp_path / "bad.spv").write_bytes(bytes(data))
+    r = _here(tmp_path, "compile", "bad.spv", "-o", "out")
+    assert r.returncode == 1 and r.stderr.startswith("bad.spv: error: spirv-val rejected the module (Vulkan 1.1): ")
+    (tmp_path / "text.spv").write_text("not spir-v at all")
+    r = _here(tmp_path, "compile", "text.spv", "-o", "out")
+    assert (r.returncode, r.stderr) == (1, "text.spv: error: not a SPIR-V module (expected 32-bit words starting "
+                                           "with the magic number 0x07230203, little-endian)\n")
+    r = _here(tmp_path, "compile", "orig/cube.frag.spv", "orig/cube.frag.spv", "-o", "out")
+    assert r.returncode == 1 and "two fragment modules given" in r.stderr
+    assert not (tmp_path / "out").exists()

@@ -28,7 +28,8 @@ from .options import CompileOptions
 from .pipeline import attach_descriptors
 
 SOURCE_CLIP = {"annotated": {"y": "up", "z": "-1..1"}, "stages": {"y": "up", "z": "-1..1"},
-               "glstyle": {"y": "up", "z": "-1..1"}, "wgsl": {"y": "up", "z": "0..1"}}
+               "glstyle": {"y": "up", "z": "-1..1"}, "wgsl": {"y": "up", "z": "0..1"},
+               "spirv": {"y": "down", "z": "0..1"}}  # SPIR-V in: Vulkan's clip space (a Prism spirv output round-trips)
 _HLSL_PACKING = re.compile(r"cbuffer ID \d+ \(name: (\w+)\), member index \d+ \(name: (\w+)\) cannot be "
                            r"expressed with either HLSL packing layout or packoffset")
 _TARGET_MACRO = re.compile(r"\b(?:SOKOL|PRISM)_[A-Z0-9_]+\b")
@@ -42,7 +43,8 @@ def compile_source(paths: str | list[str], options: CompileOptions | None = None
     unit = load_source(paths if isinstance(paths, (list, tuple)) and len(paths) > 1 else
                        (paths[0] if isinstance(paths, (list, tuple)) else paths),
                        include_dirs=options.include_dirs, defines=options.defines,
-                       allow_include_outside=options.allow_include_outside, stage=options.stage)
+                       allow_include_outside=options.allow_include_outside, stage=options.stage,
+                       vulkan_version=options.vulkan_version)
     targets = targets_mod.resolve(options.targets)
     programs, found = {}, []
     for p in unit.programs:  # every program's errors, not only the first program's

@@ -17,6 +17,7 @@ from .annotated import load_annotated
 from .glstyle import GL_ONLY_EXTENSIONS, is_annotated, is_gl_style, load_glstyle
 from .reading import STDIN, clip, read_utf8
 from .model import PipelineLine, ProgramSource, SourceUnit, StageSource
+from .spirv_input import is_spirv_path, load_spirv
 from .stagefiles import STAGE_EXTENSIONS, load_stage_file, load_stage_files
 from .wgsl import load_wgsl
 
@@ -27,11 +28,18 @@ __all__ = [
 
 
 def load_source(path, *, include_dirs=(), defines={},  # noqa: B006 - never mutated
-                allow_include_outside: bool = False, stage: str | None = None) -> SourceUnit:
+                allow_include_outside: bool = False, stage: str | None = None,
+                vulkan_version: str = "1.1") -> SourceUnit:
     """Load one source. `path` may also be a list/tuple of stage files (e.g. a .vert + .frag pair).
     `allow_include_outside`: let `@include` read files outside the source's project and `include_dirs`.
     `stage` (`prism compile -S`): the one source is a Vulkan GLSL stage file of that stage, whatever its
-    suffix. `<stdin>` (see `reading.provide`) is that, or annotated GLSL."""
+    suffix. `<stdin>` (see `reading.provide`) is that, or annotated GLSL. `.spv` files are SPIR-V modules
+    (`front.spirv_input`, validated for Vulkan `vulkan_version`)."""
+    paths = [path] if isinstance(path, (str, os.PathLike)) else list(path)
+    if any(is_spirv_path(p) for p in paths):
+        if not all(is_spirv_path(p) for p in paths):
+            raise error(str(paths[0]), 0, 0, "SPIR-V modules (.spv) cannot be combined with other source files")
+        return load_spirv(paths, vulkan_version)
     if stage is not None:
         paths = [path] if isinstance(path, (str, os.PathLike)) else list(path)
         if len(paths) != 1:
@@ -63,4 +71,4 @@ def load_source(path, *, include_dirs=(), defines={},  # noqa: B006 - never muta
         return load_stage_files([p], include_dirs)
     if ext == ".wgsl":
         return load_wgsl(p)
-    raise error(p, 0, 0, f"unknown source file extension '{clip(ext)}' (expected .glsl, .vert, .frag, .comp, .geom, .vs, .fs, .gs, .vsh, .fsh or .wgsl)")
+    raise error(p, 0, 0, f"unknown source file extension '{clip(ext)}' (expected .glsl, .vert, .frag, .comp, .geom, .vs, .fs, .gs, .vsh, .fsh, .wgsl or .spv; -S STAGE for a stage file of another suffix)")

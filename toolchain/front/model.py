@@ -31,6 +31,7 @@ class StageSource:
     line_map: list[tuple[str, int]]
     options: dict[str, set[str]]
     file: str
+    spirv: bytes | None = None  # a SPIR-V source (front.spirv_input): the module itself, `glsl` is empty
 
     def origin(self, line: int) -> tuple[str, int]:
         """Original (file, line) of generated 1-based `line`; clamped, never raises."""
@@ -69,7 +70,7 @@ class SourceUnit:
     """Everything the front-end learned from one source (file or stage-file set)."""
 
     path: str
-    kind: str  # "annotated" | "stages" | "glstyle" | "wgsl"
+    kind: str  # "annotated" | "stages" | "glstyle" | "wgsl" | "spirv"
     module: str
     programs: list[ProgramSource]
     ctypes: dict[str, str] = field(default_factory=dict)

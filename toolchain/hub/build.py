@@ -73,6 +73,8 @@ def _wgsl_hub(unit: SourceUnit, prog: ProgramSource, options: CompileOptions) ->
 def build_hub(unit: SourceUnit, prog: ProgramSource, defines: dict, options: CompileOptions):
     if unit.kind == "wgsl":
         spv = _wgsl_hub(unit, prog, options)
+    elif unit.kind == "spirv":  # validated by the front end (front.spirv_input)
+        spv = {stage: st.spirv for stage, st in prog.stages.items()}
     else:
         spv, found = {}, []
         for stage, st in prog.stages.items():  # every stage's errors, not only the first stage's
