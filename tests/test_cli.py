@@ -376,3 +376,29 @@ def test_a_bad_spirv_source_is_refused_by_spirv_val_first(tmp_path):
     r = _here(tmp_path, "compile", "orig/cube.frag.spv", "orig/cube.frag.spv", "-o", "out")
     assert r.returncode == 1 and "two fragment modules given" in r.stderr
     assert not (tmp_path / "out").exists()
+
+
+# ---- columns on lines the front end rewrote ------------------------------------------------------------
+
+def test_columns_on_lines_with_inserted_locations_are_the_users(tmp_path):
+    """The annotated and GL-style front ends insert `layout(location=N) ` into declaration lines; a column
+    glslang reports after the insertion is the user's column (it was off by the insertion's length)."""
+    from toolchain._native_loader import native
+    from toolchain.front import load_source
+
+    line = "in vec3 position; uniform float u;"
+    (tmp_path / "a.glsl").write_text(f"@vs vs\n{line}\nvoid main() {{ gl_Position = vec4(position, 1.0); }}\n@end\n"
+                                     "@fs fs\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n@end\n@program p vs fs\n")
+    st = load_source(str(tmp_path / "a.glsl")).programs[0].stages["vertex"]
+    generated = st.glsl.splitlines()[1]
+    assert generated == "layout(location=0) " + line
+    try:
+        native().glsl_to_spirv(st.glsl, "vertex", [], "1.1", "1.3")
+        raise AssertionError("glslang accepted a loose uniform")
+    except native().NativeError as exc:
+        raw = int(str(exc).split(":")[3])  # ERROR: 0:LINE:COL: …
+    r = _here(tmp_path, "compile", "a.glsl", "-o", "out")
+    assert r.returncode == 1
+    assert r.stderr.startswith(f"a.glsl:2:{raw - len('layout(location=0) ')}: error: 'non-opaque uniforms")
+    assert st.origin_col(2, 5) == 1  # inside the inserted text: where it was inserted
+    assert st.origin_col(2, 20) == 1 and st.origin_col(2, 21) == 2

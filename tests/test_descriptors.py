@@ -255,7 +255,7 @@ METAL_EXPECTED = {
 
 GL_EXPECTED = {
     "program": "instanced",
-    "programs": {t: {"vertex": f"instanced/vertex.{t}.glsl", "fragment": f"instanced/fragment.{t}.glsl"}
+    "programs": {t: {"vertex": f"instanced.vert.{t}.glsl", "fragment": f"instanced.frag.{t}.glsl"}
                  for t in ("glsl330", "glsl450", "essl300")},
     "mode": "GL_TRIANGLES",
     "attributes": [

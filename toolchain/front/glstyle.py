@@ -33,7 +33,7 @@ import re
 
 from ..errors import error
 from .glstyle_scan import BUILTINS, COMMENT_RE, Decl, Stage, read_stage, scan, tokens
-from .model import PipelineLine, ProgramSource, SourceUnit, StageSource, empty_options
+from .model import PipelineLine, ProgramSource, SourceUnit, StageSource, empty_options, insertion_shifts
 
 GL_EXTENSIONS = {".vs": "vertex", ".vsh": "vertex", ".vert": "vertex", ".fs": "fragment", ".fsh": "fragment",
                  ".frag": "fragment", ".gs": "geometry", ".gsh": "geometry", ".geom": "geometry"}
@@ -243,13 +243,14 @@ def load_glstyle(paths, include_dirs=()) -> SourceUnit:
     out: dict[str, StageSource] = {}
     for s in order:
         st = stages[s]
-        glsl = _apply(st, info)
+        glsl, shifts = _apply(st, info)
         lines = glsl.split("\n")
         if lines and lines[-1] == "":
             lines.pop()
         origins = list(st.origins)
         out[s] = StageSource(os.path.basename(st.file), s, glsl, origins[:len(lines)] +
-                             [origins[-1]] * max(0, len(lines) - len(origins)), empty_options(), st.file)
+                             [origins[-1]] * max(0, len(lines) - len(origins)), empty_options(), st.file,
+                             col_shifts=shifts)
     deps = []
     for s in order:
         for d in stages[s].deps:  # type: ignore[attr-defined]
@@ -421,8 +422,9 @@ def _block_position(st: Stage) -> int:
     return 0
 
 
-def _apply(st: Stage, info: dict) -> str:
-    """The stage's Vulkan-GLSL text: generated block, bindings, locations, flattened blocks."""
+def _apply(st: Stage, info: dict) -> tuple[str, dict]:
+    """The stage's Vulkan-GLSL text (generated block, bindings, locations, flattened blocks) and the
+    column shifts of what it inserted into lines (`StageSource.col_shifts`)."""
     edits = list(st.edits)
     text = st.text
     if not st.uniforms:
@@ -480,15 +482,17 @@ def _apply(st: Stage, info: dict) -> str:
             s = gen + "\n" * text[a:b].count("\n")
         resolved.append((a, b, s))
     resolved.sort(key=lambda e: (e[0], e[1]))
-    out, prev = [], 0
+    out, prev, inserted = [], 0, []
     for a, b, s in resolved:
         if a < prev:
             continue  # an edit inside a replaced span (cannot happen for well-formed input)
         out.append(text[prev:a])
         out.append(s)
+        if a == b and "\n" not in s:
+            inserted.append((a, len(s)))
         prev = b
     out.append(text[prev:])
-    return "".join(out)
+    return "".join(out), insertion_shifts(text, inserted)
 
 
 def is_gl_style(path: str) -> bool:

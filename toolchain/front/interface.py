@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from ..errors import error
 from . import limits
-from .model import StageSource
+from .model import StageSource, insertion_shifts
 
 _IDENT_RE = re.compile(r"[A-Za-z_]\w*\Z")
 
@@ -364,11 +364,12 @@ def scan_stage(name: str, stage: str, file: str, options: dict[str, set[str]], t
     return StageText(name, stage, file, options, text, origins, iface)
 
 
-def finish(st: StageText, text: str) -> StageSource:
-    """The StageSource of `st` with (rewritten) `text`."""
+def finish(st: StageText, text: str, inserts: list[tuple[int, str]] = ()) -> StageSource:
+    """The StageSource of `st` with (rewritten) `text`; `inserts` are what `_rewrite` put into `st.text`."""
     if not text.endswith("\n"):
         text += "\n"
-    return StageSource(st.name, st.stage, text, st.origins, {k: set(v) for k, v in st.options.items()}, st.file)
+    return StageSource(st.name, st.stage, text, st.origins, {k: set(v) for k, v in st.options.items()}, st.file,
+                       col_shifts=insertion_shifts(st.text, [(off, len(s)) for off, s in inserts if "\n" not in s]))
 
 
 def vertex_source(st: StageText) -> tuple[StageSource, dict[tuple[str, str], tuple[_Decl, int]]]:
@@ -382,7 +383,7 @@ def vertex_source(st: StageText) -> tuple[StageSource, dict[tuple[str, str], tup
                 inserts.append(_insertion(d, loc))
             if storage == "out":
                 outputs[d.key] = (d, loc)
-    return finish(st, _rewrite(st.text, inserts)), outputs
+    return finish(st, _rewrite(st.text, inserts), inserts), outputs
 
 
 def fragment_source(st: StageText, vs_outputs, program: str) -> StageSource:
@@ -420,4 +421,4 @@ def fragment_source(st: StageText, vs_outputs, program: str) -> StageSource:
     for d in decls:
         if not d.explicit:
             inserts.append(_insertion(d, locs[id(d)]))
-    return finish(st, _rewrite(st.text, inserts))
+    return finish(st, _rewrite(st.text, inserts), inserts)

@@ -32,6 +32,9 @@ class StageSource:
     options: dict[str, set[str]]
     file: str
     spirv: bytes | None = None  # a SPIR-V source (front.spirv_input): the module itself, `glsl` is empty
+    # text the front end inserted into a generated line (`layout(location=N) `): line -> [(column in the
+    # user's line, length)], so that a column glslang reports maps back to the user's column
+    col_shifts: dict[int, list[tuple[int, int]]] = field(default_factory=dict)
 
     def origin(self, line: int) -> tuple[str, int]:
         """Original (file, line) of generated 1-based `line`; clamped, never raises."""
@@ -39,6 +42,31 @@ class StageSource:
             return (self.file, max(int(line), 1))
         i = min(max(int(line), 1), len(self.line_map)) - 1
         return self.line_map[i]
+
+    def origin_col(self, line: int, col: int) -> int:
+        """The user's column of generated (`line`, `col`): inserted text before it taken away; a column
+        inside inserted text is the column it was inserted at."""
+        acc = 0
+        for ocol, n in self.col_shifts.get(int(line), ()):
+            start = ocol + acc
+            if col >= start + n:
+                acc += n
+            elif col >= start:
+                return ocol
+            else:
+                break
+        return col - acc
+
+
+def insertion_shifts(text: str, inserts) -> dict[int, list[tuple[int, int]]]:
+    """For `StageSource.col_shifts`: per 1-based line of `text`, (1-based column, length) of each piece of
+    text (without newlines) inserted at an offset of `text` — `inserts` is (offset, length) pairs."""
+    out: dict[int, list[tuple[int, int]]] = {}
+    for off, n in sorted(inserts):
+        if n <= 0:
+            continue
+        out.setdefault(text.count("\n", 0, off) + 1, []).append((off - (text.rfind("\n", 0, off) + 1) + 1, n))
+    return out
 
 
 @dataclass

@@ -45,7 +45,8 @@ def _glslang_diagnostics(log: str, st: StageSource) -> list[Diagnostic]:
         if any(n in msg for n in _GLSLANG_NOISE):
             continue
         file, oline = st.origin(int(line))
-        out.append(Diagnostic(file, oline, int(col or 1), _tidy(msg), "error" if sev == "ERROR" else "warning"))
+        out.append(Diagnostic(file, oline, st.origin_col(int(line), int(col or 1)), _tidy(msg),
+                              "error" if sev == "ERROR" else "warning"))
     if not any(d.severity == "error" for d in out):
         first = next((ln for ln in log.splitlines() if ln.strip()), "glslang failed")
         out.append(Diagnostic(st.file, first_line(st), 1, _tidy(first.replace("ERROR: ", ""))))
