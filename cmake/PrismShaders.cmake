@@ -9,7 +9,7 @@
 #                     [DEFINES QUALITY=2 ...] [INCLUDE_DIRS dir ...]
 #                     [CODEGEN python c] [OPTIMIZE O|Os|O0] [ALL])
 #
-# Each source SRC becomes OUTPUT_DIR/<stem>/ (manifest.json, reflection.json, PROGRAM/STAGE.TARGET.EXT,
+# Each source SRC becomes OUTPUT_DIR/<stem>/ (manifest.json, reflection.json, PROGRAM.STAGE[.TARGET].EXT,
 # descriptors, <module>_uniforms.*) through one add_custom_command whose DEPFILE (written by
 # `prism compile --depfile`) lists the source and every @include'd file, so editing an include rebuilds
 # exactly its dependents. TARGET is a custom target depending on all of them (built by default with ALL);

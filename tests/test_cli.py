@@ -49,6 +49,13 @@ def _here(tmp_path, *args, **kw):
     return prism(*args, cwd=tmp_path, **kw)
 
 
+def _stdin(tmp_path, text: str, *args, env: dict | None = None):
+    """`prism compile - ARGS` with `text` on standard input, from `tmp_path`."""
+    return subprocess.run([sys.executable, "-m", "toolchain.cli", "compile", "-", *args], input=text,
+                          cwd=tmp_path, capture_output=True, text=True, timeout=120,
+                          env={**os.environ, "PYTHONPATH": str(ROOT), "PRISM_NO_DAEMON": "1", **(env or {})})
+
+
 # ---- terminal diagnostics --------------------------------------------------------------------------
 
 def test_piped_diagnostic_is_one_plain_line_with_the_exact_column(tmp_path):
@@ -185,9 +192,16 @@ def test_errfmt_json_is_one_document_with_and_without_the_server(tmp_path, daemo
     assert r.returncode == 0 and r.stdout == ""
     doc = json.loads(r.stderr)
     assert doc["diagnostics"] == [] and doc["summary"].startswith("prism: a.frag: 1 program(s)")
-    # The same diagnostics as text, with and without the server.
+    # The same diagnostics and outputs as text, with and without the server: a directory, one file, stdin.
     r = _here(tmp_path, "compile", "bad.frag", "-o", "out", env=env)
     assert r.stderr == "bad.frag:4:18: error: 'nope': undeclared identifier\n"
+    r = _here(tmp_path, "compile", "a.frag", "-o", "one.spv", "-MD", env=env)
+    assert (r.returncode, r.stderr) == (0, "prism: a.frag: fragment stage (spirv, entry point main) -> one.spv\n")
+    assert (tmp_path / "one.spv").read_bytes()[:4] == b"\x03\x02\x23\x07" and (tmp_path / "one.spv.d").is_file()
+    r = _stdin(tmp_path, FRAG, "-S", "frag", "-o", "x.wgsl", env=env)
+    assert (r.returncode, r.stderr) == (1, "<stdin>:4:18: error: 'nope': undeclared identifier\n")
+    r = _stdin(tmp_path, GOOD_FRAG, "-S", "frag", "-o", "x.wgsl", env=env)
+    assert r.returncode == 0 and "@fragment" in (tmp_path / "x.wgsl").read_text()
 
 
 # ---- a crash of Prism itself ---------------------------------------------------------------------------
@@ -260,9 +274,7 @@ def test_stage_flag_for_other_suffixes(tmp_path):
 
 def test_stdin_source(tmp_path):
     def run(text, *args):
-        return subprocess.run([sys.executable, "-m", "toolchain.cli", "compile", "-", *args], input=text,
-                              cwd=tmp_path, capture_output=True, text=True, timeout=120,
-                              env=dict(os.environ, PYTHONPATH=str(ROOT), PRISM_NO_DAEMON="1"))
+        return _stdin(tmp_path, text, *args)
 
     r = run(GOOD_FRAG, "-S", "frag", "-o", "lit.wgsl")
     assert r.returncode == 0, r.stderr

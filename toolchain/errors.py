@@ -98,14 +98,16 @@ def _paint(kind: str, text: str) -> str:
 
 
 _LINE_CACHE: dict[str, list[str] | None] = {}
-STDIN_TEXT: dict[str, str] = {}  # "<stdin>" -> the text read from standard input (for excerpts)
+MEMORY_SOURCES: dict[str, str] = {}  # sources that are no file ("<stdin>") -> text; front.reading.provide fills it
 
 
 def _source_line(file: str, line: int) -> str | None:
     if file not in _LINE_CACHE:
         try:
-            if file in STDIN_TEXT:
-                text = STDIN_TEXT[file]
+            if file in MEMORY_SOURCES:
+                text = MEMORY_SOURCES[file]
+            elif not os.path.isfile(file):  # never block on a FIFO or read a device for an excerpt
+                text = ""
             else:
                 with open(file, "rb") as f:
                     data = f.read(32 << 20)

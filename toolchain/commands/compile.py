@@ -175,14 +175,13 @@ def read_stdin() -> str:
     """Standard input as text (undecodable bytes kept, for the front door to locate)."""
     import sys
 
-    from ..errors import STDIN_TEXT
-    from ..front.reading import MAX_SOURCE_BYTES, STDIN
+    from ..front.reading import MAX_SOURCE_BYTES, STDIN, provide
 
     data = sys.stdin.buffer.read(MAX_SOURCE_BYTES + 1)
     if len(data) > MAX_SOURCE_BYTES:
         raise _bad(f"standard input is more than the {MAX_SOURCE_BYTES >> 20} MiB Prism reads from one source")
     text = data.decode("utf-8", "surrogateescape")
-    STDIN_TEXT[STDIN] = text
+    provide(STDIN, text)
     return text
 
 

@@ -9,16 +9,16 @@ from __future__ import annotations
 import os
 import stat
 
-from ..errors import error
+from ..errors import MEMORY_SOURCES, error
 
 MAX_SOURCE_BYTES = 32 << 20  # one source or include file (shader sources are kilobytes)
 STDIN = "<stdin>"  # the name of the source `prism compile -` reads from standard input
-_MEMORY: dict[str, bytes] = {}  # sources that are no file: name -> bytes
 
 
 def provide(name: str, text: str) -> None:
-    """Make `read_utf8(name)` return `text` (standard input; undecodable bytes kept as surrogates)."""
-    _MEMORY[name] = text.encode("utf-8", "surrogateescape")
+    """Make `read_utf8(name)` read `text` (standard input; undecodable bytes kept as surrogates, for the
+    front door to locate) and diagnostics quote its lines."""
+    MEMORY_SOURCES[name] = text
 
 
 def clip(text: str, limit: int = 60) -> str:
@@ -64,7 +64,8 @@ def read_utf8(path: str, display: str | None = None, *, loc: tuple[str, int, int
     """Read `path` as UTF-8 text. Errors point at `display` (or `loc`, for a failed open)."""
     display = display or path
     try:
-        data = _MEMORY[path] if path in _MEMORY else _read_bytes(path)
+        data = MEMORY_SOURCES[path].encode("utf-8", "surrogateescape") if path in MEMORY_SOURCES \
+            else _read_bytes(path)
     except OSError as e:
         if loc is not None:
             raise error(loc[0], loc[1], loc[2], f"cannot read '{clip(display)}': {e.strerror}") from None
