@@ -112,6 +112,21 @@ def test_every_error_of_a_file_and_include_columns(tmp_path):
                         "inc.glsl:2:29: error: 'bad_inc': undeclared identifier\n")
 
 
+def test_every_interface_mismatch_of_a_stage(tmp_path):
+    """The front end's own interface check goes on after a mismatch: each one is reported."""
+    (tmp_path / "mm.glsl").write_text(
+        "@vs vs\nin vec3 position;\nout vec3 v;\nout vec2 w;\n"
+        "void main() { gl_Position = vec4(position, 1.0); v = position; w = position.xy; }\n@end\n"
+        "@fs fs\nin vec4 v;\nin vec3 w;\nin float z;\nout vec4 c;\nvoid main() { c = v + vec4(w, z); }\n@end\n"
+        "@program p vs fs\n")
+    r = _here(tmp_path, "compile", "mm.glsl", "-o", "out")
+    assert r.returncode == 1
+    assert r.stderr == (
+        "mm.glsl:8:9: error: fragment input 'v' type vec4 does not match vertex output type vec3 in program 'p'\n"
+        "mm.glsl:9:9: error: fragment input 'w' type vec3 does not match vertex output type vec2 in program 'p'\n"
+        "mm.glsl:10:10: error: fragment input 'z' has no matching vertex output in program 'p'\n")
+
+
 def test_no_zeros_when_there_is_no_position(tmp_path):
     r = _here(tmp_path, "compile", "missing.glsl", "-o", "out")
     assert r.returncode == 1 and r.stderr == "missing.glsl: error: cannot read file: No such file or directory\n"

@@ -26,10 +26,14 @@ class _RefuseLevel(argparse.Action):
 
 
 class _HelpFormatter(argparse.HelpFormatter):
-    """Lists the `--target-env` names from the target profiles when (and only when) help is shown."""
+    """Lists the targets and `--target-env` names from the target profiles when (and only when) help is shown."""
 
     def _get_help_string(self, action):
         text = action.help or ""
+        if action.dest == "targets":
+            from .. import targets as targets_mod
+
+            text += f" (default: {', '.join(targets_mod.default_targets())}; known: {', '.join(targets_mod.all_targets())})"
         if action.dest == "target_env":
             from .. import targets as targets_mod
 
@@ -47,7 +51,7 @@ def register(sub) -> None:
     p.add_argument("-o", "--output", help="output directory (default: build/<name>/); a file name ending in a "
                                           "target's extension (out.spv, out.wgsl, out.metal or out.msl, …) "
                                           "writes exactly that file: one target, one stage")
-    p.add_argument("--targets", help="comma-separated targets (default: spirv,glsl330,glsl450,essl300,wgsl,msl)")
+    p.add_argument("--targets", help="comma-separated targets")
     p.add_argument("--target-env", dest="target_env", action="append", default=[], metavar="ENV",
                    help="glslc-style target environment(s), comma-separated or repeated, added to --targets: "
                         "vulkanX.Y selects spirv with --vulkan-version X.Y and that Vulkan's newest SPIR-V "

@@ -11,7 +11,7 @@ import bisect
 import re
 from dataclasses import dataclass
 
-from ..errors import error
+from ..errors import PrismError, error
 from . import limits
 from .model import StageSource, insertion_shifts
 
@@ -387,36 +387,40 @@ def vertex_source(st: StageText) -> tuple[StageSource, dict[tuple[str, str], tup
 
 
 def fragment_source(st: StageText, vs_outputs, program: str) -> StageSource:
-    inserts = []
+    inserts, found = [], []  # every mismatched input of the stage, not only the first
+
+    def mismatch(d: _Decl, message: str) -> None:
+        found.extend(error(*st.iface.where(d.name_offset), message).diagnostics)
+
     for d in (d for d in st.iface.decls if d.storage == "in"):
         what = "block" if d.key[0] == "block" else "input"
         vo = vs_outputs.get(d.key)
         if vo is None:
-            if d.explicit:
-                continue
-            f, l, c = st.iface.where(d.name_offset)
-            raise error(f, l, c, f"fragment {what} '{d.name}' has no matching vertex output in program '{program}'")
+            if not d.explicit:
+                mismatch(d, f"fragment {what} '{d.name}' has no matching vertex output in program '{program}'")
+            continue
         vd, vloc = vo
         if vd.type_sig != d.type_sig:
-            f, l, c = st.iface.where(d.name_offset)
             if d.key[0] == "block":
-                msg = (f"fragment input block '{d.name}' {d.type_sig} does not match vertex output block "
-                       f"{vd.type_sig} in program '{program}'")
+                mismatch(d, f"fragment input block '{d.name}' {d.type_sig} does not match vertex output block "
+                            f"{vd.type_sig} in program '{program}'")
             else:
-                msg = (f"fragment input '{d.name}' type {d.type_sig} does not match vertex output type "
-                       f"{vd.type_sig} in program '{program}'")
-            raise error(f, l, c, msg)
+                mismatch(d, f"fragment input '{d.name}' type {d.type_sig} does not match vertex output type "
+                            f"{vd.type_sig} in program '{program}'")
+            continue
         if vd.interp != d.interp:
-            f, l, c = st.iface.where(d.name_offset)
-            raise error(f, l, c, f"fragment {what} '{d.name}' is {d.interp} but the vertex output is "
-                                 f"{vd.interp} in program '{program}'")
+            mismatch(d, f"fragment {what} '{d.name}' is {d.interp} but the vertex output is "
+                        f"{vd.interp} in program '{program}'")
+            continue
         if d.explicit:
             continue
         if vloc is None:
-            f, l, c = st.iface.where(d.name_offset)
-            raise error(f, l, c, f"cannot determine the location of vertex output '{d.name}' "
-                                 f"(use an integer literal location)")
+            mismatch(d, f"cannot determine the location of vertex output '{d.name}' "
+                        f"(use an integer literal location)")
+            continue
         inserts.append(_insertion(d, vloc))
+    if found:
+        raise PrismError(found)
     decls, locs = st.locations("out")
     for d in decls:
         if not d.explicit:
