@@ -112,6 +112,18 @@ def test_every_error_of_a_file_and_include_columns(tmp_path):
                         "inc.glsl:2:29: error: 'bad_inc': undeclared identifier\n")
 
 
+def test_every_error_of_one_stage_one_per_line(tmp_path):
+    """glslang goes on after an error (CASCADING_ERRORS): each line's first error, not the follow-ons."""
+    (tmp_path / "many.frag").write_text(
+        "#version 450\nlayout(location = 0) out vec4 color;\nvoid main() {\n"
+        "    int a = 1.0;\n    color = vec4(nope);\n    float y = also_missing + 1.0;\n}\n")
+    r = _here(tmp_path, "compile", "many.frag", "-o", "out")
+    assert r.returncode == 1
+    assert r.stderr == ("many.frag:4:9: error: '=': cannot convert from ' const float' to ' temp highp int'\n"
+                        "many.frag:5:18: error: 'nope': undeclared identifier\n"
+                        "many.frag:6:15: error: 'also_missing': undeclared identifier\n")
+
+
 def test_every_interface_mismatch_of_a_stage(tmp_path):
     """The front end's own interface check goes on after a mismatch: each one is reported."""
     (tmp_path / "mm.glsl").write_text(

@@ -188,10 +188,12 @@ fn glsl_to_spirv<'py>(
             source_language: glslang::SourceLanguage::GLSL,
             target,
             version_profile: None,
+            // CASCADING_ERRORS: go on after an error, so a stage reports every error, not only the first
             messages: glslang::ShaderMessage::DEFAULT
                 | glslang::ShaderMessage::VULKAN_RULES
                 | glslang::ShaderMessage::SPV_RULES
-                | glslang::ShaderMessage::DISPLAY_ERROR_COLUMN,
+                | glslang::ShaderMessage::DISPLAY_ERROR_COLUMN
+                | glslang::ShaderMessage::CASCADING_ERRORS,
         };
         let defs: Vec<(&str, Option<&str>)> =
             defines.iter().map(|(k, v)| (k.as_str(), v.as_deref())).collect();

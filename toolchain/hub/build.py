@@ -36,7 +36,10 @@ def _glslang(st: StageSource, defines: dict, options: CompileOptions) -> bytes:
 
 
 def _glslang_diagnostics(log: str, st: StageSource) -> list[Diagnostic]:
-    out = []
+    """glslang's errors (it goes on after one: CASCADING_ERRORS in the native core) at the user's lines;
+    the first error of a line only — later ones on that line follow from it (an undeclared identifier,
+    then the constructor and the assignment it breaks)."""
+    out, lines_with_error = [], set()
     for raw in log.splitlines():
         m = _GLSLANG_LINE.match(raw.strip())
         if not m:
@@ -45,6 +48,10 @@ def _glslang_diagnostics(log: str, st: StageSource) -> list[Diagnostic]:
         if any(n in msg for n in _GLSLANG_NOISE):
             continue
         file, oline = st.origin(int(line))
+        if sev == "ERROR":
+            if (file, oline) in lines_with_error:
+                continue
+            lines_with_error.add((file, oline))
         out.append(Diagnostic(file, oline, st.origin_col(int(line), int(col or 1)), _tidy(msg),
                               "error" if sev == "ERROR" else "warning"))
     if not any(d.severity == "error" for d in out):
