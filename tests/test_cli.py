@@ -441,3 +441,14 @@ def test_columns_on_lines_with_inserted_locations_are_the_users(tmp_path):
     assert r.stderr.startswith(f"a.glsl:2:{raw - len('layout(location=0) ')}: error: 'non-opaque uniforms")
     assert st.origin_col(2, 5) == 1  # inside the inserted text: where it was inserted
     assert st.origin_col(2, 20) == 1 and st.origin_col(2, 21) == 2
+
+
+def test_excerpts_of_long_lines_and_control_characters():
+    """A 1000-character line shows the part around the column; an escape sequence is not sent through."""
+    from toolchain.errors import MEMORY_SOURCES, Diagnostic
+
+    MEMORY_SOURCES["<excerpt-test>"] = "a" * 500 + "BAD" + "b" * 500 + "\n\x1b[31mred q\n"
+    first, caret = Diagnostic("<excerpt-test>", 1, 501, "m").excerpt()
+    assert len(first) < 200 and first[len(" 1 | "):].startswith("…a")
+    assert first[caret.index("^")] == "B"
+    assert Diagnostic("<excerpt-test>", 2, 9, "m").excerpt() == [" 2 | \ufffd[31mred q", "   |         ^"]

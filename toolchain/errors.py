@@ -14,6 +14,7 @@ import sys
 from dataclasses import asdict, dataclass, field
 from typing import Iterable, TextIO
 
+EXCERPT_WIDTH = 160  # characters of a source line shown under a diagnostic
 NO_FILE = ("", "<command line>")  # diagnostics about the invocation itself: `prism: error: …`
 _SGR = {"error": "1;31", "warning": "1;35", "note": "1;36", "where": "1", "caret": "1;32", "gutter": "1;34"}
 
@@ -57,11 +58,19 @@ class Diagnostic:
         text = _source_line(self.file, self.line)
         if text is None:
             return []
+        # control characters (an escape sequence in a source) are shown, not sent to the terminal
+        text = "".join(c if c == "\t" or c.isprintable() else "\ufffd" for c in text)
+        col = self.col
+        if len(text) > EXCERPT_WIDTH:  # a long line: the part around the column
+            start = max(0, min(col - 1 - EXCERPT_WIDTH // 2, len(text) - EXCERPT_WIDTH)) if col > 0 else 0
+            shown = text[start:start + EXCERPT_WIDTH]
+            text = ("…" if start else "") + shown + ("…" if start + EXCERPT_WIDTH < len(text) else "")
+            col = col - start + (1 if start else 0) if col > 0 else 0
         number = str(self.line)
         pad = " " * len(number)
         lines = [f" {_paint('gutter', number + ' |') if color else number + ' |'} {text}"]
-        if self.col > 0:
-            lead = "".join(c if c == "\t" else " " for c in text[:self.col - 1])
+        if col > 0:
+            lead = "".join(c if c == "\t" else " " for c in text[:col - 1])
             lines.append(f" {_paint('gutter', pad + ' |') if color else pad + ' |'} {lead}"
                          f"{_paint('caret', '^') if color else '^'}")
         return lines
