@@ -179,15 +179,21 @@ def test_unclear_flags_get_clear_messages(tmp_path):
 def test_every_option_of_every_subcommand_has_help():
     from toolchain.cli import build_parser
 
-    missing = []
-    parser = build_parser()
-    subs = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
-    for sub in subs:
-        for name, p in sub.choices.items():
-            for action in p._actions:
-                if action.help is None or (not action.help.strip()):
-                    missing.append(f"{name} {'/'.join(action.option_strings) or action.dest}")
-    assert not missing, missing
+    missing, seen = [], 0
+
+    def walk(parser, name):
+        nonlocal seen
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                for sub, p in action.choices.items():
+                    walk(p, f"{name} {sub}".strip())
+                continue
+            seen += 1
+            if action.help is None or (not action.help.strip()):
+                missing.append(f"{name} {'/'.join(action.option_strings) or action.dest}")
+
+    walk(build_parser(), "")
+    assert seen > 60 and not missing, missing
 
 
 # ---- --errfmt json -----------------------------------------------------------------------------------
