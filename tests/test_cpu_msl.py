@@ -95,8 +95,8 @@ def _tamper_attribute_offset(art):
 
 
 def _tamper_packed_float3(art):
-    for stage in ("vertex", "fragment"):  # the uniform struct as both stages declare it
-        _edit(art / "cube" / f"{stage}.msl.metal", "packed_float3 light_pos;", "float3 light_pos;")
+    for stage in ("vert", "frag"):  # the uniform struct as both stages declare it
+        _edit(art / f"cube.{stage}.metal", "packed_float3 light_pos;", "float3 light_pos;")
 
 
 @pytest.mark.parametrize("tamper,warning", [

@@ -112,8 +112,9 @@ def _tamper_missing_y_flip(art):
 
 def _tamper_uniform_offset(art):
     # glsl450 only: one extra vec4 before light_pos shifts every later member in that target's block.
+    files = json.loads((art / "manifest.json").read_text())["programs"]["cube"]["targets"]["glsl450"]
     for stage in ("vertex", "fragment"):  # both stages, so the GL linker still accepts the program
-        p = art / "cube" / f"{stage}.glsl450.glsl"
+        p = art / files[stage]["file"]
         code = p.read_text()
         new = code.replace("mat4 projection;", "mat4 projection;\n    vec4 prism_tamper;", 1)
         assert new != code

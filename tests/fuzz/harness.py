@@ -209,7 +209,7 @@ def table(outcomes: list[Outcome]) -> str:
             words = first.split(": error: ", 1)[-1].split(":")[0].split("(")[0][:40].strip()
             kinds[words] = kinds.get(words, 0) + 1
     for words, n in sorted(kinds.items(), key=lambda kv: -kv[1])[:6]:
-        rows.append((f"  0:0 '{words}'", str(n)))
+        rows.append((f"  '{words}'", str(n)))
     rows.append(("peak RSS per case", f"{max((o.rss_mb for o in outcomes), default=0):.0f} MiB"))
     slow = max(outcomes, key=lambda o: o.seconds, default=None)
     if slow:
