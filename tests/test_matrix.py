@@ -14,6 +14,7 @@ import pytest
 from toolchain.render.compare import read_png, write_png
 
 from .conftest import SHADERS, prism
+from .report_page import needs_chromium, open_report
 
 RENDERERS = "lavapipe,osmesa,wgpu,cpu-msl"
 TARGETS = ("--targets", "spirv,glsl330,glsl450,wgsl,msl")  # (default: every profile)
@@ -21,9 +22,6 @@ BASE = ("--renderers", RENDERERS, *TARGETS, "--frames", "0", "--jobs", "2", "--n
 TAMPERED = "cube.glsl/cube/spirv/lavapipe/f0"
 PASSING = "cube.glsl/cube/glsl330/osmesa/f0"
 NO_WGSL = "blur_nowgsl.glsl/fullscreen_blur/wgsl/wgpu/f0"
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync", "--no-first-run"]
 
 
 @pytest.fixture(scope="module")
@@ -136,50 +134,41 @@ def test_summary_markdown_table(base):
     header = next(ln for ln in md.splitlines() if ln.startswith("| shader |"))
     cols = [c.strip() for c in header.strip("|").split("|")]
     cube = [c.strip() for c in rows["`cube.glsl`"].strip("|").split("|")]
-    assert cube[cols.index("spirv/lavapipe")].startswith("✗")
-    assert cube[cols.index("glsl330/osmesa")].startswith("✓")
-    assert cube[cols.index("msl/cpu-msl")].startswith("✓")
+    assert cube[cols.index("spirv/lavapipe")].startswith("🟥 ≠ image mismatch")
+    assert cube[cols.index("glsl330/osmesa")].startswith("🟩 ✓")
+    assert cube[cols.index("msl/cpu-msl")].startswith("🟩 ✓")
+    nowgsl = [c.strip() for c in rows["`blur_nowgsl.glsl`"].strip("|").split("|")]
+    assert nowgsl[cols.index("wgsl/wgpu")].startswith("🟪 ✗ compile failure")
     assert "init ms" in md and TAMPERED in md
 
 
-@pytest.mark.skipif(not Path(CHROMIUM).exists(), reason="needs Debian's chromium at /usr/bin/chromium")
+@needs_chromium
 def test_index_html_in_headless_chromium(base):
-    from playwright.sync_api import sync_playwright
-
+    """The report of the base run (the layout and every kind of cell: tests/test_report_browser.py)."""
     out, _ = base
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        try:
-            page = browser.new_page()
-            errors, requests = [], []
-            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-            page.on("pageerror", lambda e: errors.append(str(e)))
-            page.on("request", lambda req: requests.append(req.url))
-            page.goto((out / "index.html").as_uri())
-            page.wait_for_load_state("load")
-            n_images = page.evaluate("document.images.length")
-            assert n_images >= 9
-            assert page.evaluate("Array.from(document.images).every(i => i.complete && i.naturalWidth > 0)")
-            assert all(u.startswith(("file://", "data:")) for u in requests), requests
-            # the failing cell: golden vs result vs heatmap
-            page.click(f'td.cell[data-key="{TAMPERED}"]')
-            detail = page.locator("#detail")
-            assert detail.is_visible()
-            assert TAMPERED in detail.inner_text() and "fail" in page.locator("#detail-status").inner_text()
-            page.wait_for_function("Array.from(document.querySelectorAll('#detail img'))"
-                                   ".every(i => i.complete && i.naturalWidth > 0)")
-            srcs = page.eval_on_selector_all("#detail img", "els => els.map(e => e.getAttribute('src'))")
-            assert len(srcs) == 3 and any("heatmap" in s for s in srcs) and any("/golden/" in s for s in srcs)
-            assert "flip_mean" in detail.inner_text() and "golden" in page.locator("#detail pre").inner_text()
-            # failures only: rows where everything passes disappear
-            rows_before = page.locator("tr.row:visible").count()
-            page.check("#failures-only")
-            rows_after = page.locator("tr.row:visible").count()
-            assert 0 < rows_after < rows_before
-            assert page.locator(f'td.cell[data-key="{TAMPERED}"]').is_visible()
-            assert not errors, errors
-        finally:
-            browser.close()
+    with open_report(out / "index.html") as (page, errors, requests):
+        n_images = page.evaluate("document.images.length")
+        assert n_images >= 9
+        assert page.evaluate("Array.from(document.images).every(i => i.complete && i.naturalWidth > 0)")
+        assert all(u.startswith(("file://", "data:")) for u in requests), requests
+        assert page.locator("tr.row").count() == 3  # one row per program
+        # the failing cell: golden vs result vs heatmap
+        page.click(f'.frame[data-key="{TAMPERED}"]')
+        detail = page.locator("#detail")
+        assert detail.is_visible()
+        assert TAMPERED in detail.inner_text() and "fail" in page.locator("#detail-status").inner_text()
+        page.wait_for_function("Array.from(document.querySelectorAll('#detail img'))"
+                               ".every(i => i.complete && i.naturalWidth > 0)")
+        srcs = page.eval_on_selector_all("#detail img", "els => els.map(e => e.getAttribute('src'))")
+        assert len(srcs) == 3 and any("heatmap" in s for s in srcs) and any("/golden/" in s for s in srcs)
+        assert "flip_mean" in detail.inner_text() and "golden" in page.locator("#detail pre").inner_text()
+        # failures only: rows where everything passes disappear
+        rows_before = page.locator("tr.row:visible").count()
+        page.check("#failures-only")
+        rows_after = page.locator("tr.row:visible").count()
+        assert 0 < rows_after < rows_before
+        assert page.locator(f'.frame[data-key="{TAMPERED}"]').is_visible()
+        assert not errors, errors
 
 
 def test_speed_vs_error_plot(base):

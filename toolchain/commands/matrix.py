@@ -84,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
     if args.paths[0] == "merge" and not os.path.exists("merge"):
         from ..matrix.merge import merge
 
-        report = merge(args.paths[1:], args.output, expectations)
+        report = merge(args.paths[1:], args.output, expectations, progress)
     else:
         opts = Options(targets=args.targets.split(",") if args.targets else None,
                        renderers=[r.strip() for r in args.renderers.split(",")] if args.renderers else None,

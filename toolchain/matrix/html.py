@@ -1,50 +1,86 @@
 """index.html: a static report that opens from file:// — no server, no external resources.
 
-The grid (rows: shader × program × frame; columns: target/renderer) shows each cell's thumbnail and
-status; clicking a cell opens its detail: reference (golden, else the cross-renderer consensus
-image) vs result vs heatmap, every metric, times and diagnostics. "Failures only" hides the rows
-where everything passes. All images are files under the report's images/ (relative links); the
-cells' data is embedded in the page as JSON."""
+The grid has one row per shader × program and one column per target/renderer; a cell holds the
+program's frames as small multiples (one thumbnail per frame, side by side) and the worst kind among
+them (`model.KINDS`: colour, mark and label — compile failure, render error, image mismatch,
+unexpected pass, expected failure, no scene, not rendered, pass), explained by the legend with its
+counts. The headline is `summary.verdict`: never OK while a shader was never drawn. Clicking a cell
+(its worst frame) or one of its frames opens the detail in a row right below, scrolled into view:
+reference (golden, else the cross-renderer consensus image) vs result vs heatmap, every metric,
+times and diagnostics, with the group's frames to step through. "Failures and never-drawn only"
+hides the rows where everything was drawn and passed (or is not drawn by design, like a target no
+renderer here draws) — never a row nothing drew. All images are files under the report's images/
+(relative links); the cells' data is embedded in the page as JSON."""
 from __future__ import annotations
 
 import html
 import json
 from pathlib import Path
 
-from .model import MatrixCell
-from .summary import MARK, columns
+from .model import KINDS, MatrixCell, worst_kind
+from .summary import columns, kind_counts, verdict
+
+# Row kinds that the "failures and never-drawn only" filter keeps (with rows nothing drew).
+FAILING_KINDS = ("compile", "error", "mismatch", "unexpected-pass", "expected")
+THUMB = 48  # px, one frame's thumbnail
 
 CSS = """
 body{font:14px/1.4 system-ui,sans-serif;margin:1em;color:#222;background:#fafafa}
 h1{font-size:1.3em;margin:.2em 0}
+.verdict{padding:1px 8px;border-radius:4px;color:#fff}
+.v-OK{background:#2a7d2a}.v-FAILED{background:#c0282d}.v-NOT-ALL-DRAWN{background:#a86b00}
+.headline{font-weight:600;margin:.2em 0}
 .totals span{margin-right:1em}
+#legend{display:flex;flex-wrap:wrap;gap:6px;list-style:none;padding:0;margin:.5em 0}
+#legend li{padding:2px 8px;border:1px solid #ccc;border-radius:3px;font-size:12px}
+.mark{font-weight:700;display:inline-block;min-width:1.1em;text-align:center}
 table.grid{border-collapse:collapse;margin-top:.6em}
 .grid th,.grid td{border:1px solid #ccc;padding:3px;text-align:center;vertical-align:top}
-.grid th{background:#eee;font-weight:600;position:sticky;top:0}
-.grid th.row{text-align:left;white-space:nowrap}
-.grid td.cell{cursor:pointer;min-width:76px}
+.grid thead th{background:#eee;font-weight:600;position:sticky;top:0;z-index:1}
+.grid th.row{text-align:left;white-space:nowrap;background:#f4f4f4}
+.grid th.row.undrawn{border-left:5px solid #a86b00}.grid th.row.undrawn small{color:#a86b00;font-weight:700}
+.grid td.cell{cursor:pointer}
 .grid td.cell:hover{outline:2px solid #36c}
 .grid td.selected{outline:3px solid #36c}
-.thumb{width:64px;height:64px;image-rendering:pixelated;display:block;margin:0 auto;background:#ddd}
-.st{font-size:12px;font-weight:600}
-.pass{background:#e6f4e6}.fail,.crash,.timeout{background:#fbdede}.expected-fail{background:#fff2cc}
-.unsupported{background:#eee;color:#777}.unexpected{box-shadow:inset 0 0 0 3px #d00}
-#detail{margin-top:1em;padding:.8em;border:1px solid #aaa;background:#fff}
-#detail[hidden]{display:none}
-#detail .imgs{display:flex;gap:12px;flex-wrap:wrap}
-#detail figure{margin:0}#detail figure img{width:256px;image-rendering:pixelated;border:1px solid #ccc}
-#detail figcaption{font-size:12px;color:#555}
-#detail pre{white-space:pre-wrap;background:#f4f4f4;padding:.5em}
+.frames{display:flex;gap:2px;justify-content:center}
+.frame{padding:0;border:2px solid transparent;background:none;cursor:pointer;line-height:0}
+.frame.selected{border-color:#36c}
+.thumb{width:%(t)dpx;height:%(t)dpx;image-rendering:pixelated;display:block;background:#ddd}
+.noimg{width:%(t)dpx;height:%(t)dpx;display:flex;align-items:center;justify-content:center;font-size:22px;
+  line-height:1;color:#555;background:repeating-linear-gradient(45deg,#eee 0 6px,#e2e2e2 6px 12px)}
+.st{font-size:11px;font-weight:600;white-space:nowrap}
+.flip{font-size:11px;color:#444}
+.k-pass{background:#e3f3e3}.k-mismatch{background:#fbd5d5}.k-compile{background:#e9d8f7}
+.k-error{background:#fddcb8}.k-expected{background:#fff0bf}.k-unexpected-pass{background:#d3e3fb}
+.k-no-scene{background:#fff;border-style:dashed !important}.k-not-rendered{background:#e4e4e4;color:#666}
+.k-mismatch .mark{color:#b00}.k-compile .mark{color:#6a1b9a}.k-error .mark{color:#c45500}
+.k-pass .mark{color:#2a7d2a}.k-expected .mark{color:#8a6d00}.k-unexpected-pass .mark{color:#1a56b0}
+.unexpected{box-shadow:inset 0 0 0 3px #d00}
+tr.detail-row>td{background:#fff;padding:0;text-align:left}
+#detail{padding:.6em .8em;border:2px solid #36c;position:relative;scroll-margin-top:2.5em}
+#detail h2{font-size:1.05em;margin:0 0 .3em 0}
+#detail .close{position:absolute;right:.5em;top:.4em;cursor:pointer}
+#detail .body{display:flex;gap:14px;flex-wrap:wrap;align-items:flex-start}
+#detail .imgs{display:flex;gap:10px}
+#detail figure{margin:0}#detail figure img{width:192px;image-rendering:pixelated;border:1px solid #ccc}
+#detail figure .none{width:192px;height:48px;color:#777}
+#detail figcaption{font-size:12px;color:#555;max-width:192px;overflow-wrap:anywhere}
+#detail pre{white-space:pre-wrap;background:#f4f4f4;padding:.5em;margin:.4em 0;max-height:12em;overflow:auto}
+#detail .detail-frames button{margin-right:4px}
 table.metrics{border-collapse:collapse;font-size:12px}
-table.metrics td,table.metrics th{border:1px solid #ddd;padding:2px 6px;text-align:right}
-"""
+table.metrics td,table.metrics th{border:1px solid #ddd;padding:1px 6px;text-align:right}
+""" % {"t": THUMB}
 
 JS = r"""
 (function () {
   var data = JSON.parse(document.getElementById('cells-data').textContent);
-  var byKey = {};
-  data.forEach(function (c) { byKey[c.key] = c; });
-  var detail = document.getElementById('detail');
+  var kinds = JSON.parse(document.getElementById('kinds-data').textContent);
+  var byKey = {}, groups = {};
+  data.forEach(function (c) {
+    byKey[c.key] = c;
+    var g = c.key.replace(/\/f\d+$/, '');
+    (groups[g] = groups[g] || []).push(c);
+  });
   function el(tag, attrs, text) {
     var e = document.createElement(tag);
     Object.keys(attrs || {}).forEach(function (k) { e.setAttribute(k, attrs[k]); });
@@ -58,18 +94,54 @@ JS = r"""
     f.appendChild(el('figcaption', {}, caption));
     return f;
   }
-  function fmt(v) { return (typeof v === 'number') ? (Number.isInteger(v) ? String(v) : v.toPrecision(4)) : String(v); }
+  function fmt(v) {
+    if (v === null || v === undefined) return '–';
+    return (typeof v === 'number') ? (Number.isInteger(v) ? String(v) : v.toPrecision(4)) : String(v);
+  }
+  function close() {
+    var old = document.querySelector('tr.detail-row');
+    if (old) old.remove();
+    document.querySelectorAll('.selected').forEach(function (e) { e.classList.remove('selected'); });
+  }
   function show(key) {
     var c = byKey[key];
     if (!c) return;
-    document.querySelectorAll('td.selected').forEach(function (td) { td.classList.remove('selected'); });
-    var td = document.querySelector('td.cell[data-key="' + CSS.escape(key) + '"]');
-    if (td) td.classList.add('selected');
-    detail.innerHTML = '';
+    var td = document.querySelector('td.cell[data-group="' + CSS.escape(key.replace(/\/f\d+$/, '')) + '"]');
+    close();
+    if (!td) return;
+    td.classList.add('selected');
+    var btn = td.querySelector('.frame[data-key="' + CSS.escape(key) + '"]');
+    if (btn) btn.classList.add('selected');
+    var tr = td.parentElement;
+    var row = el('tr', {'class': 'detail-row'});
+    var cellTd = el('td', {colspan: String(tr.children.length)});
+    var detail = el('section', {id: 'detail'});
+    cellTd.appendChild(detail); row.appendChild(cellTd);
+    tr.parentElement.insertBefore(row, tr.nextSibling);
+    var k = kinds[c.kind];
+    var x = el('button', {'class': 'close', title: 'close'}, '×');
+    x.addEventListener('click', close);
+    detail.appendChild(x);
     detail.appendChild(el('h2', {}, c.key));
-    var st = c.status + (c.unexpected ? ' (unexpected ' + c.unexpected + ')' : '');
-    detail.appendChild(el('p', {'class': 'st ' + c.status, id: 'detail-status'}, st));
+    var st = el('p', {'class': 'st k-' + c.kind, id: 'detail-status'});
+    st.appendChild(el('span', {'class': 'mark'}, k.mark));
+    st.appendChild(document.createTextNode(' ' + k.label + ' — ' + c.status +
+      (c.unexpected ? ' (unexpected ' + c.unexpected + ')' : '') + ': ' + k.meaning));
+    detail.appendChild(st);
     if (c.expectation) detail.appendChild(el('p', {}, 'expectation: ' + c.expectation));
+    var sibs = groups[key.replace(/\/f\d+$/, '')] || [];
+    if (sibs.length > 1) {
+      var strip = el('p', {'class': 'detail-frames'}, 'frames: ');
+      sibs.forEach(function (s) {
+        var b = el('button', {'class': 'k-' + s.kind, 'data-key': s.key},
+                   kinds[s.kind].mark + ' f' + s.frame + ' (t=' + fmt(s.time) + ')');
+        if (s.key === key) b.disabled = true;
+        b.addEventListener('click', function () { show(s.key); });
+        strip.appendChild(b);
+      });
+      detail.appendChild(strip);
+    }
+    var body = el('div', {'class': 'body'});
     var imgs = el('div', {'class': 'imgs'});
     var ref = c.golden, refCap = 'golden';
     if (!ref && c.cross_reference && byKey[c.cross_reference]) {
@@ -78,64 +150,100 @@ JS = r"""
     imgs.appendChild(figure(ref, refCap, 'reference'));
     imgs.appendChild(figure(c.image, 'result', 'result'));
     imgs.appendChild(figure(c.heatmap, 'heatmap', 'heatmap'));
-    detail.appendChild(imgs);
-    if (c.diagnostics.length) detail.appendChild(el('pre', {'class': 'diagnostics'}, c.diagnostics.join('\n')));
+    body.appendChild(imgs);
     var t = el('table', {'class': 'metrics'});
     var head = el('tr'); ['metric', 'vs golden', 'vs reference'].forEach(function (h) { head.appendChild(el('th', {}, h)); });
     t.appendChild(head);
     var names = Object.keys(c.golden_metrics || c.cross_metrics || {});
     names.forEach(function (n) {
-      var tr = el('tr'); tr.appendChild(el('th', {}, n));
-      tr.appendChild(el('td', {}, c.golden_metrics ? fmt(c.golden_metrics[n]) : '–'));
-      tr.appendChild(el('td', {}, c.cross_metrics ? fmt(c.cross_metrics[n]) : '–'));
-      t.appendChild(tr);
+      var tr2 = el('tr'); tr2.appendChild(el('th', {}, n));
+      tr2.appendChild(el('td', {}, c.golden_metrics ? fmt(c.golden_metrics[n]) : '–'));
+      tr2.appendChild(el('td', {}, c.cross_metrics ? fmt(c.cross_metrics[n]) : '–'));
+      t.appendChild(tr2);
     });
     [['compile ms', c.compile_ms], ['init ms', c.init_ms], ['pipeline ms', c.pipeline_ms], ['frame ms', c.frame_ms]]
-      .forEach(function (p) { var tr = el('tr'); tr.appendChild(el('th', {}, p[0])); tr.appendChild(el('td', {colspan: 2}, fmt(p[1]))); t.appendChild(tr); });
-    detail.appendChild(t);
+      .forEach(function (p) { var r = el('tr'); r.appendChild(el('th', {}, p[0])); r.appendChild(el('td', {colspan: 2}, fmt(p[1]))); t.appendChild(r); });
+    body.appendChild(t);
+    detail.appendChild(body);
+    if (c.diagnostics.length) detail.appendChild(el('pre', {'class': 'diagnostics'}, c.diagnostics.join('\n')));
     if (c.device) detail.appendChild(el('p', {}, 'device: ' + c.device + ' — ' + c.driver));
-    detail.hidden = false;
+    detail.scrollIntoView({block: 'nearest', inline: 'nearest'});
   }
   document.querySelectorAll('td.cell').forEach(function (td) {
-    td.addEventListener('click', function () { show(td.getAttribute('data-key')); });
+    td.addEventListener('click', function () { show(td.getAttribute('data-worst')); });
+  });
+  document.querySelectorAll('td.cell .frame').forEach(function (b) {
+    b.addEventListener('click', function (ev) { ev.stopPropagation(); show(b.getAttribute('data-key')); });
   });
   var box = document.getElementById('failures-only');
   box.addEventListener('change', function () {
+    close();
     document.querySelectorAll('tr.row').forEach(function (tr) {
-      tr.hidden = box.checked && tr.getAttribute('data-failing') !== '1';
+      tr.hidden = box.checked && tr.getAttribute('data-failing') !== '1' && tr.getAttribute('data-drawn') === '1';
     });
   });
 })();
 """
 
 
-def _cell_td(c: MatrixCell | None) -> str:
-    if c is None:
+def _frame(c: MatrixCell) -> str:
+    k = KINDS[c.kind]
+    tip = html.escape(f"f{c.frame} (t={c.time:g}): {k.label}")
+    inner = (f'<img class="thumb" src="{html.escape(c.image)}" alt="{html.escape(c.key)}" loading="eager">'
+             if c.image else f'<span class="noimg">{html.escape(k.mark)}</span>')
+    return f'<button class="frame k-{c.kind}" data-key="{html.escape(c.key)}" title="{tip}">{inner}</button>'
+
+
+def _cell_td(group: list[MatrixCell] | None) -> str:
+    """One target/renderer of one program: its frames side by side, the worst kind below."""
+    if not group:
         return "<td></td>"
-    cls = f"cell {c.status}" + (" unexpected" if c.unexpected else "")
-    label = MARK.get(c.status, "?") + " " + c.status + (" (unexpected)" if c.unexpected else "")
-    flip = c.worst_flip()
-    img = f'<img class="thumb" src="{html.escape(c.image)}" alt="{html.escape(c.key)}" loading="eager">' \
-        if c.image else ""
-    tip = html.escape("\n".join([c.key, *c.diagnostics[:4]]))
-    extra = f"<div>{flip:.3f}</div>" if flip is not None else ""
-    if c.status == "unsupported" and c.compile_ms:
-        extra += f"<div><small>compiled {c.compile_ms:.0f} ms</small></div>"
-    return (f'<td class="{cls}" data-key="{html.escape(c.key)}" title="{tip}">{img}'
-            f'<div class="st">{html.escape(label)}</div>{extra}</td>')
+    group = sorted(group, key=lambda c: c.frame)
+    kind = worst_kind(group)
+    k = KINDS[kind]
+    worst = next(c for c in group if c.kind == kind)
+    cls = f"cell k-{kind}" + (" unexpected" if any(c.unexpected for c in group) else "")
+    n = sum(c.kind == kind for c in group)
+    label = k.label + (f" {n}/{len(group)}" if n != len(group) else "")
+    flips = [f for c in group if (f := c.worst_flip()) is not None]
+    tip = html.escape("\n".join([worst.key, f"{k.label}: {k.meaning}", *worst.diagnostics[:4]]))
+    extra = f'<div class="flip">{max(flips):.3f}</div>' if flips else ""
+    group_key = worst.key.rsplit("/", 1)[0]
+    return (f'<td class="{cls}" data-group="{html.escape(group_key)}" data-worst="{html.escape(worst.key)}" '
+            f'title="{tip}"><div class="frames">{"".join(_frame(c) for c in group)}</div>'
+            f'<div class="st"><span class="mark">{html.escape(k.mark)}</span> {html.escape(label)}</div>{extra}</td>')
+
+
+def _row(shader: str, program: str, by_col: dict[str, list[MatrixCell]], cols: list[str]) -> str:
+    cells = [c for g in by_col.values() for c in g]
+    failing = any(c.kind in FAILING_KINDS or c.unexpected for c in cells)
+    drawn = any(c.image for c in cells)
+    frames = sorted({(c.frame, c.time) for c in cells})
+    what = f"{len(frames)} frame{'s' if len(frames) != 1 else ''}" if drawn else "never drawn"
+    return (f'<tr class="row" data-failing="{int(failing)}" data-drawn="{int(drawn)}">'
+            f'<th class="row{"" if drawn else " undrawn"}">{html.escape(shader)}'
+            f"<br><small>{html.escape(program)} · {what}</small></th>"
+            + "".join(_cell_td(by_col.get(col)) for col in cols) + "</tr>")
 
 
 def render(report: dict) -> str:
     cells: list[MatrixCell] = report["cells"]
     cols = columns(cells)
-    rows: dict[tuple, dict[str, MatrixCell]] = {}
+    rows: dict[tuple, dict[str, list[MatrixCell]]] = {}
     for c in cells:
-        rows.setdefault((c.shader, c.program, c.frame), {})[c.column] = c
+        rows.setdefault((c.shader, c.program), {}).setdefault(c.column, []).append(c)
     t = report["totals"]
+    word, why = verdict(report)
+    counts = kind_counts(cells)
+    legend = "".join(f'<li class="k-{k.name}" data-kind="{k.name}" title="{html.escape(k.meaning)}">'
+                     f'<span class="mark">{html.escape(k.mark)}</span> {html.escape(k.label)} '
+                     f'<b class="count">{counts[k.name]}</b></li>' for k in KINDS.values())
     out = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
            '<meta name="viewport" content="width=device-width">', '<link rel="icon" href="data:,">',
            "<title>Prism compatibility matrix</title>", f"<style>{CSS}</style></head><body>",
-           "<h1>Prism compatibility matrix</h1>",
+           f'<h1>Prism compatibility matrix <span id="verdict" class="verdict v-{word.replace(" ", "-")}">'
+           f"{html.escape(word)}</span></h1>",
+           f'<p class="headline" id="headline">{html.escape(why)}</p>',
            '<p class="totals">' + "".join(f"<span>{html.escape(k)}: <b>{v}</b></span>" for k, v in t.items()) + "</p>",
            f"<p>generated {html.escape(report.get('generated', ''))}"
            + (f" · shards {html.escape(', '.join(report['shards']))}" if report.get("shards") else "")
@@ -145,21 +253,23 @@ def render(report: dict) -> str:
             f' · <a href="{html.escape(report["precision"]["path"])}">precision.md</a>'
             f' · <a href="{html.escape(report["precision"]["plot"])}">speed vs error</a></p>'
             if report.get("precision") else ""),
-           '<label><input type="checkbox" id="failures-only"> failures only</label>',
-           '<table class="grid"><thead><tr><th class="row">shader / program / frame</th>'
+           f'<ul id="legend">{legend}</ul>',
+           '<label><input type="checkbox" id="failures-only"> failures and never-drawn shaders only</label>',
+           '<table class="grid"><thead><tr><th class="row">shader / program</th>'
            + "".join(f"<th>{html.escape(col)}</th>" for col in cols) + "</tr></thead><tbody>"]
-    for (shader, program, frame), by_col in sorted(rows.items()):
-        failing = any(c.status != "pass" and c.status != "unsupported" or c.unexpected for c in by_col.values())
-        out.append(f'<tr class="row" data-failing="{1 if failing else 0}"><th class="row">{html.escape(shader)}'
-                   f"<br><small>{html.escape(program)} · f{frame}</small></th>"
-                   + "".join(_cell_td(by_col.get(col)) for col in cols) + "</tr>")
+    out += [_row(shader, program, by_col, cols) for (shader, program), by_col in sorted(rows.items())]
     out.append("</tbody></table>")
-    out.append('<section id="detail" hidden></section>')
     data = json.dumps([{k: v for k, v in c.to_dict().items() if k != "reasons"} for c in cells])
-    data = data.replace("</", "<\\/")
-    out.append(f'<script type="application/json" id="cells-data">{data}</script>')
+    kinds = json.dumps({k.name: {"mark": k.mark, "label": k.label, "meaning": k.meaning} for k in KINDS.values()})
+    out.append(f'<script type="application/json" id="cells-data">{_script_safe(data)}</script>')
+    out.append(f'<script type="application/json" id="kinds-data">{_script_safe(kinds)}</script>')
     out.append(f"<script>{JS}</script></body></html>")
     return "\n".join(out) + "\n"
+
+
+def _script_safe(text: str) -> str:
+    """JSON inside a <script> element: no `</` that could close it."""
+    return text.replace("</", "<\\/")
 
 
 def write(report: dict, out_dir: Path) -> Path:

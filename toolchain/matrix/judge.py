@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import time
 from pathlib import Path
 
 from ..render.judge import Comparer, Entry, content, cross, golden
@@ -56,11 +57,14 @@ def golden_tier(cell: MatrixCell, golden_file: Path, out_dir: Path, compare: Com
         cell.golden_heatmap = hm.as_posix()
 
 
-def cross_tier(cells: list[MatrixCell], out_dir: Path, compare: Comparer | None = None) -> None:
-    """Judge every rendered cell against its frame's reference image; then derive each cell's status."""
+def cross_tier(cells: list[MatrixCell], out_dir: Path, compare: Comparer | None = None, progress=None) -> None:
+    """Judge every rendered cell against its frame's reference image; then derive each cell's status.
+    With a `toolchain.matrix.progress.Progress`, one step per rendered cell, and a closing line
+    saying where the time went (FLIP evaluations of differing images are the costly part)."""
     from ..render.compare import heatmap, read_png
 
     compare = compare or Comparer()
+    t0, before = time.perf_counter(), (compare.compared, compare.flipped, compare.seconds)
     groups: dict[tuple, list[MatrixCell]] = {}
     for c in sorted(cells, key=sort_key):
         c.cross_status, c.cross_metrics, c.cross_reference = None, None, None
@@ -70,11 +74,18 @@ def cross_tier(cells: list[MatrixCell], out_dir: Path, compare: Comparer | None 
         c.cross_heatmap = None
         if c.image and c.render_status == "ok":
             groups.setdefault((c.shader, c.program, c.frame, c.time), []).append(c)
+    n_images = sum(map(len, groups.values()))
+    if progress is not None:
+        progress.start(n_images, f"judging {n_images} images in {len(groups)} frames against their reference",
+                       every_s=1.0)
     for frame_cells in groups.values():
         images = {c.key: read_png(str(out_dir / c.image)) for c in frame_cells}
         entries = [Entry(c.key, f"{c.renderer}/{c.target}", c.target,
                          None if c.golden_status is None else c.golden_status == "pass") for c in frame_cells]
-        verdicts = cross(entries, images, compare)
+        if progress is not None and len(entries) < 2:
+            progress.advance(f"judged {entries[0].key} (alone in its frame)")
+        verdicts = cross(entries, images, compare,
+                         judged=(lambda e: progress.advance(f"judged {e.key}")) if progress is not None else None)
         for c in frame_cells:
             v = verdicts.get(c.key)
             if v is None:
@@ -87,3 +98,10 @@ def cross_tier(cells: list[MatrixCell], out_dir: Path, compare: Comparer | None 
                 c.cross_heatmap = hm.as_posix()
     for c in cells:
         c.derive()
+    if progress is not None:
+        progress.stop()
+        compared, flipped, seconds = (now - then for now, then in zip(
+            (compare.compared, compare.flipped, compare.seconds), before))
+        progress.line(f"prism matrix: judged {n_images} images in {time.perf_counter() - t0:.1f} s: {compared} "
+                      f"image comparisons ({seconds:.1f} s), {flipped} of them with a FLIP evaluation "
+                      f"(images that differ)")

@@ -16,7 +16,7 @@ from .model import SCHEMA, MatrixCell
 from .run import finalize
 
 
-def merge(parts: list[str], out_dir: str | Path, expectations=None) -> dict:
+def merge(parts: list[str], out_dir: str | Path, expectations=None, progress=None) -> dict:
     t0 = time.perf_counter()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -56,6 +56,6 @@ def merge(parts: list[str], out_dir: str | Path, expectations=None) -> dict:
     report = {"schema": SCHEMA, "generated": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
               "tool_versions": tool_versions, "renderers": renderers, "targets": targets,
               "shards": shards, "parts": [str(p) for p in parts], "parts_wall_ms": walls}
-    finalize(report, list(cells.values()), out, expectations or [])
+    finalize(report, list(cells.values()), out, expectations or [], progress=progress)
     report["wall_ms"] = round((time.perf_counter() - t0) * 1000, 1)
     return report

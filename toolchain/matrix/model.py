@@ -6,7 +6,38 @@ from dataclasses import asdict, dataclass, field, fields
 SCHEMA = "prism-matrix/1"
 STATUSES = ("pass", "fail", "expected-fail", "unsupported", "crash", "timeout")
 FAILING = ("fail", "crash", "timeout")
-NO_RENDERER = "none"  # the renderer of a target nothing here can draw (msl)
+NO_RENDERER = "none"  # the renderer of a target no registered renderer draws
+# Why a compiled cell was not drawn (MatrixCell.not_drawn).
+NOT_DRAWN = ("no-renderer", "unavailable", "no-scene")
+
+
+@dataclass(frozen=True)
+class Kind:
+    """What a cell shows at a glance: its mark (a plain glyph), label and colour — `square`, a coloured
+    emoji for Markdown (summary.md), and the colour classes `k-NAME` of index.html."""
+
+    name: str
+    mark: str
+    square: str
+    label: str
+    meaning: str
+
+
+# Worst first: a group of cells (the frames of one program × target × renderer) shows its worst kind.
+KINDS = {k.name: k for k in (
+    Kind("compile", "✗", "🟪", "compile failure", "the source did not compile for this target"),
+    Kind("error", "!", "🟧", "render error",
+         "the renderer failed, crashed or timed out on it, or the scene is broken"),
+    Kind("mismatch", "≠", "🟥", "image mismatch",
+         "drawn, but the image breaks its golden, the scene's [[expect]] or the cross-renderer consensus"),
+    Kind("unexpected-pass", "✓!", "🟦", "unexpected pass", "listed as failing in the expectations, but passes"),
+    Kind("expected", "≈", "🟨", "expected failure", "fails, as the expectations file lists with a reason"),
+    Kind("no-scene", "∅", "⬜", "no scene", "compiled; the shader has no SOURCE.scene.toml, so nothing draws it"),
+    Kind("not-rendered", "–", "⬛", "not rendered",
+         "compiled, not drawn: no renderer draws this target, the renderer is unavailable here, "
+         "or the target cannot express the shader"),
+    Kind("pass", "✓", "🟩", "pass", "drawn and judged correct"),
+)}
 
 
 @dataclass
@@ -27,6 +58,7 @@ class MatrixCell:
     expected: bool = False            # listed in the expectations
     expectation: str | None = None    # the listed reason
     unexpected: str | None = None     # "fail" | "pass" | None
+    not_drawn: str | None = None      # one of NOT_DRAWN for a compiled cell nothing drew, else None
     diagnostics: list[str] = field(default_factory=list)
     reasons: dict = field(default_factory=lambda: {"compile": [], "render": [], "golden": [], "cross": []})
     compile_ms: float = 0.0
@@ -67,6 +99,25 @@ class MatrixCell:
                             *(f"golden: {r}" for r in self.reasons["golden"]), *self.reasons["cross"]]
         self.heatmap = self.golden_heatmap if self.golden_status == "fail" else self.cross_heatmap
 
+    @property
+    def kind(self) -> str:
+        """The cell's entry in KINDS (from its status, expectation and stage)."""
+        if self.status == "expected-fail":
+            return "expected"
+        if self.unexpected == "pass":
+            return "unexpected-pass"
+        if self.status == "pass":
+            return "pass"
+        if self.reasons.get("compile"):
+            return "not-rendered" if self.raw_status == "unsupported" else "compile"
+        if self.not_drawn == "no-scene":
+            return "no-scene"
+        if self.raw_status == "unsupported":
+            return "not-rendered"
+        if self.render_status == "ok":
+            return "mismatch"
+        return "error"
+
     def worst_flip(self) -> float | None:
         vals = [m.get("flip_mean") for m in (self.golden_metrics, self.cross_metrics) if m]
         vals = [v for v in vals if v is not None]
@@ -78,12 +129,19 @@ class MatrixCell:
     def to_dict(self) -> dict:
         d = asdict(self)
         d["key"] = self.key
+        d["kind"] = self.kind
         return d
 
     @classmethod
     def from_dict(cls, d: dict) -> "MatrixCell":
         names = {f.name for f in fields(cls)}
         return cls(**{k: v for k, v in d.items() if k in names})
+
+
+def worst_kind(cells) -> str:
+    """The first of KINDS (worst first) among the cells' kinds."""
+    present = {c.kind for c in cells}
+    return next(k for k in KINDS if k in present)
 
 
 def sort_key(cell: MatrixCell):

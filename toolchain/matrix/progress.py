@@ -1,7 +1,11 @@
-"""Progress while the matrix runs: a rich progress bar on a terminal, plain lines otherwise."""
+"""Progress while the matrix runs: a rich progress bar on a terminal, plain lines otherwise.
+
+A run has phases (compile + render, then judging); `start` begins one, ending the bar of the one
+before, so the output keeps moving until the reports are written."""
 from __future__ import annotations
 
 import sys
+import time
 
 
 class Progress:
@@ -13,6 +17,8 @@ class Progress:
         self._task = None
         self.done = 0
         self.total = 0
+        self.every_s = 0.0
+        self._last = 0.0
 
     def __enter__(self):
         return self
@@ -20,8 +26,12 @@ class Progress:
     def __exit__(self, *exc):
         self.stop()
 
-    def start(self, total: int, what: str) -> None:
-        self.total, self.done = total, 0
+    def start(self, total: int, what: str, every_s: float = 0.0) -> None:
+        """Begin a phase of `total` steps (ends the previous phase's bar). Without a terminal, a step
+        prints a line only `every_s` seconds after the last one (and always the phase's last step),
+        so many small steps do not flood a CI log."""
+        self.stop()
+        self.total, self.done, self.every_s, self._last = total, 0, every_s, 0.0
         if not self.enabled:
             return
         if self.tty:
@@ -41,7 +51,8 @@ class Progress:
             return
         if self._bar is not None:
             self._bar.update(self._task, advance=1, description=message)
-        else:
+        elif self.done == self.total or time.monotonic() - self._last >= self.every_s:
+            self._last = time.monotonic()
             self.line(f"[{self.done}/{self.total}] {message}")
 
     def line(self, text: str) -> None:

@@ -252,16 +252,18 @@ def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progr
         if c["status"] != "ok":
             for i in range(max(1, len(sh.frames)) if r != NO_RENDERER else 1):
                 x = cell(s, t, r, i)
-                x.render_status, x.reasons["compile"] = c["status"], list(c["diagnostics"])
+                x.render_status = c["status"]
+                x.reasons["compile"] = list(c["diagnostics"]) or [f"compile {c['status']} for {t}"]
                 cells.append(x)
         elif r == NO_RENDERER:
             x = cell(s, t, r, 0)
-            x.render_status = "unsupported"
+            x.render_status, x.not_drawn = "unsupported", "no-renderer"
             x.reasons["render"] = ["compiled, not rendered (no renderer here draws it)"]
             cells.append(x)
         elif sh.scene_error is not None:
             x = cell(s, t, r, 0)
             x.render_status = "unsupported" if sh.scene is None else "fail"
+            x.not_drawn = "no-scene" if sh.scene is None else None
             x.reasons["render"] = [sh.scene_error]
             cells.append(x)
         elif n_frames == 0:
@@ -313,6 +315,7 @@ def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progr
                     x.render_wall_ms = float(res.get("worker_ms", 0.0))
                     if res.get("status") != "ok":
                         x.render_status, x.reasons["render"] = _failure(res)
+                        x.not_drawn = "unavailable" if res.get("status") == "unavailable" else None
                     else:
                         x.image = Path(res["images"][i]).resolve().relative_to(out.resolve()).as_posix()
                         manifest = compiled[s][t]["manifest"]
@@ -327,7 +330,7 @@ def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progr
               "targets": pl.targets, "renderers_run": pl.renderers,
               "shards": [f"{opts.shard[0]}/{opts.shard[1]}"] if opts.shard else [],
               "frames": opts.frames, "jobs": opts.jobs}
-    finalize(report, cells, out, expectations or [], compare)
+    finalize(report, cells, out, expectations or [], compare, progress)
     report["wall_ms"] = round((time.perf_counter() - t_start) * 1000, 1)
     return report
 
@@ -346,12 +349,13 @@ def _tool_versions() -> dict:
         return {"prism": __version__, "error": str(exc)}
 
 
-def finalize(report: dict, cells: list[MatrixCell], out: Path, expectations, compare=None) -> None:
+def finalize(report: dict, cells: list[MatrixCell], out: Path, expectations, compare=None,
+             progress: Progress | None = None) -> None:
     """Cross tier over every cell, expectations, totals; `report["cells"]` in canonical order."""
     from . import expectations as exp_mod
 
     cells.sort(key=sort_key)
-    cross_tier(cells, out, compare)
+    cross_tier(cells, out, compare, progress)
     stale = exp_mod.apply(cells, expectations)
     report["stale_expectations"] = [e.__dict__ for e in stale]
     report["cells"] = cells

@@ -1,9 +1,7 @@
 """summary.md: a compact Markdown report fit for $GITHUB_STEP_SUMMARY."""
 from __future__ import annotations
 
-from .model import FAILING, MatrixCell, sort_key
-
-MARK = {"pass": "✓", "fail": "✗", "crash": "✗", "timeout": "✗", "expected-fail": "≈", "unsupported": "–"}
+from .model import FAILING, KINDS, MatrixCell, sort_key, worst_kind
 
 
 def columns(cells: list[MatrixCell]) -> list[str]:
@@ -14,15 +12,49 @@ def columns(cells: list[MatrixCell]) -> list[str]:
 
 
 def group_mark(group: list[MatrixCell]) -> str:
-    """One mark for all frames of a shader × target × renderer: the worst of them."""
-    statuses = {c.status for c in group}
-    for s in ("crash", "timeout", "fail", "expected-fail", "unsupported", "pass"):
-        if s in statuses:
-            mark = MARK[s]
-            break
-    if any(c.unexpected == "pass" for c in group):
-        mark = "✓!"
-    return mark
+    """One mark and label for all frames of a shader × target × renderer: the worst kind among them,
+    with how many frames show it when they differ ("🟥 ≠ image mismatch 1/3")."""
+    kind = worst_kind(group)
+    k = KINDS[kind]
+    text = f"{k.square} {k.mark}" if kind == "pass" else f"{k.square} {k.mark} {k.label}"
+    n = sum(c.kind == kind for c in group)
+    return text + (f" {n}/{len(group)}" if n != len(group) else "")
+
+
+def kind_counts(cells: list[MatrixCell]) -> dict[str, int]:
+    """Cells per kind, in KINDS order (every kind, zeros included)."""
+    return {k: sum(c.kind == k for c in cells) for k in KINDS}
+
+
+def legend(cells: list[MatrixCell]) -> str:
+    """The marks, their meaning and how many cells show each (Markdown)."""
+    counts = kind_counts(cells)
+    return " · ".join(f"{k.square} {k.mark} {k.label} **{counts[k.name]}**" for k in KINDS.values())
+
+
+def never_drawn(cells: list[MatrixCell]) -> dict[str, str]:
+    """Shaders of which no cell was drawn, each with why (the kinds of its cells: "no scene")."""
+    out = {}
+    for shader in sorted({c.shader for c in cells}):
+        mine = [c for c in cells if c.shader == shader]
+        if not any(c.image for c in mine):
+            out[shader] = ", ".join(KINDS[k].label for k in KINDS if any(c.kind == k for c in mine))
+    return out
+
+
+def verdict(report: dict) -> tuple[str, str]:
+    """(headline word, sentence): FAILED for unexpected results, NOT ALL DRAWN when every result was
+    expected but some shader was never drawn, else OK."""
+    t = report["totals"]
+    undrawn = never_drawn(report["cells"])
+    parts = []
+    if t["unexpected_fail"] or t["unexpected_pass"]:
+        parts.append(f"{t['unexpected_fail']} unexpected failure(s), {t['unexpected_pass']} unexpected pass(es)")
+    if undrawn:
+        parts.append(f"{len(undrawn)} of {len({c.shader for c in report['cells']})} shaders never drawn: "
+                     + "; ".join(f"{s} ({why})" for s, why in undrawn.items()))
+    word = "FAILED" if t["unexpected_fail"] or t["unexpected_pass"] else "NOT ALL DRAWN" if undrawn else "OK"
+    return word, ("; ".join(parts) or "every cell as expected, every shader drawn")
 
 
 def _flip(v) -> str:
@@ -37,15 +69,14 @@ def render(report: dict) -> str:
         by.setdefault((c.shader, c.column), []).append(c)
     t = report["totals"]
     unexpected = [c for c in cells if c.unexpected]
-    verdict = "**FAILED**" if unexpected else "**OK**"
-    lines = [f"## Prism compatibility matrix — {verdict}", "",
+    word, why = verdict(report)
+    lines = [f"## Prism compatibility matrix — **{word}**", "", _md(why), "",
              f"{t['cells']} cells: {t['pass']} pass, {t['fail'] + t['crash'] + t['timeout']} fail "
              f"({t['crash']} crash, {t['timeout']} timeout), {t['expected-fail']} expected-fail, "
              f"{t['unsupported']} unsupported; {t['unexpected_fail']} unexpected fail, "
              f"{t['unexpected_pass']} unexpected pass" +
              (f"; wall {report['wall_ms'] / 1000:.1f} s" if report.get("wall_ms") else ""), "",
-             "✓ pass · ✗ fail/crash/timeout · ≈ expected fail · – unsupported (compiled, not drawn) · ✓! unexpected "
-             "pass; number: worst FLIP mean over the cell's frames", ""]
+             legend(cells) + "; number: worst FLIP mean over the cell's frames; n/m: frames of the worst kind", ""]
     lines.append("| shader | " + " | ".join(cols) + " |")
     lines.append("|---|" + "---|" * len(cols))
     for shader in sorted({c.shader for c in cells}):
@@ -77,7 +108,7 @@ def render(report: dict) -> str:
         for c in unexpected:
             why = ("listed as failing (" + (c.expectation or "") + ") but passes") if c.unexpected == "pass" \
                 else "; ".join(c.diagnostics[:3]) or c.raw_status
-            lines.append(f"- `{c.key}` **{'unexpected pass' if c.unexpected == 'pass' else c.raw_status}**: "
+            lines.append(f"- `{c.key}` **{KINDS[c.kind].mark} {KINDS[c.kind].label}** ({c.raw_status}): "
                          f"{_md(why)}")
     expected = [c for c in cells if c.status == "expected-fail"]
     if expected:

@@ -23,6 +23,8 @@ Both callers adapt their cells to `Entry` and read back a `CrossVerdict` per ent
 from __future__ import annotations
 
 import hashlib
+import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from toolchain import targets as targets_mod
@@ -40,10 +42,15 @@ def thresholds(target: str, tier: str) -> dict:
 
 
 class Comparer:
-    """compare() memoised on image content (identical pairs are common across drivers)."""
+    """compare() memoised on image content (identical pairs are common across drivers). Counts what
+    it computed: `compared` pairs, `flipped` of them with a FLIP evaluation (differing images with
+    flip on: the costly part), `seconds` spent."""
 
     def __init__(self):
         self.memo: dict = {}
+        self.compared = 0
+        self.flipped = 0
+        self.seconds = 0.0
 
     def __call__(self, a, b, **kw):
         from .compare import compare
@@ -51,7 +58,11 @@ class Comparer:
         key = (hashlib.sha1(a.tobytes()).digest(), hashlib.sha1(b.tobytes()).digest(), a.shape, b.shape,
                tuple(sorted(kw.items())))
         if key not in self.memo:
-            self.memo[key] = compare(a, b, **kw)
+            t0 = time.perf_counter()
+            m = self.memo[key] = compare(a, b, **kw)
+            self.seconds += time.perf_counter() - t0
+            self.compared += 1
+            self.flipped += bool(kw.get("flip", True) and m.max_diff)
         return self.memo[key]
 
 
@@ -129,35 +140,19 @@ class CrossVerdict:
     reasons: list[str] = field(default_factory=list)
 
 
-def cross(entries: list[Entry], images: dict, compare: Comparer) -> dict[str, CrossVerdict]:
-    """Cross tier of one frame (images by entry key, uint8 arrays); {} when fewer than two cells."""
-    from .compare import judge
-
+def cross(entries: list[Entry], images: dict, compare: Comparer,
+          judged: Callable[[Entry], None] | None = None) -> dict[str, CrossVerdict]:
+    """Cross tier of one frame (images by entry key, uint8 arrays); {} when fewer than two cells.
+    `judged(entry)`, if given, is called as each entry's verdict is made (progress)."""
     if len(entries) < 2:
         return {}
     ref, agreed = _reference(entries, images, compare)
     out: dict[str, CrossVerdict] = {}
+    fams = sorted({x.family for x in entries})
     for e in entries:
-        if e is ref:
-            out[e.key] = CrossVerdict("reference")
-            continue
-        a, b = images[ref.key], images[e.key]
-        if a.shape != b.shape:
-            status = "fail" if agreed else "no-consensus"
-            out[e.key] = CrossVerdict(status, ref.key, None, [f"vs {ref.label}: image size {b.shape[1]}x{b.shape[0]} "
-                                                               f"!= {a.shape[1]}x{a.shape[0]}"])
-            continue
-        m = compare(a, b)
-        ok, why = judge(m, thresholds(e.target, "cross"))
-        if ok:
-            out[e.key] = CrossVerdict("pass", ref.key, m.to_dict())
-        elif agreed:
-            out[e.key] = CrossVerdict("fail", ref.key, m.to_dict(), [f"vs {ref.label}: {w}" for w in why])
-        else:
-            fams = sorted({x.family for x in entries})
-            out[e.key] = CrossVerdict("no-consensus", ref.key, m.to_dict(),
-                                      [f"no consensus among the API families ({', '.join(fams)}) and no golden "
-                                       f"decides: differs from {ref.label}: {'; '.join(why)}"])
+        out[e.key] = _verdict(e, ref, agreed, images, compare, fams)
+        if judged is not None:
+            judged(e)
     if not agreed:  # the reference itself is only one side of the disagreement
         disagreeing = [k for k, v in out.items() if v.status == "no-consensus"]
         if disagreeing:
@@ -165,6 +160,27 @@ def cross(entries: list[Entry], images: dict, compare: Comparer) -> dict[str, Cr
                                         [f"no consensus among the API families: {len(disagreeing)} cell(s) differ "
                                          f"from this one and no golden decides"])
     return out
+
+
+def _verdict(e: Entry, ref: Entry, agreed: bool, images: dict, compare: Comparer, fams: list[str]) -> CrossVerdict:
+    """One entry against the frame's reference."""
+    from .compare import judge
+
+    if e is ref:
+        return CrossVerdict("reference")
+    a, b = images[ref.key], images[e.key]
+    if a.shape != b.shape:
+        return CrossVerdict("fail" if agreed else "no-consensus", ref.key, None,
+                            [f"vs {ref.label}: image size {b.shape[1]}x{b.shape[0]} != {a.shape[1]}x{a.shape[0]}"])
+    m = compare(a, b)
+    ok, why = judge(m, thresholds(e.target, "cross"))
+    if ok:
+        return CrossVerdict("pass", ref.key, m.to_dict())
+    if agreed:
+        return CrossVerdict("fail", ref.key, m.to_dict(), [f"vs {ref.label}: {w}" for w in why])
+    return CrossVerdict("no-consensus", ref.key, m.to_dict(),
+                        [f"no consensus among the API families ({', '.join(fams)}) and no golden "
+                         f"decides: differs from {ref.label}: {'; '.join(why)}"])
 
 
 def _reference(entries: list[Entry], images: dict, compare: Comparer) -> tuple[Entry, bool]:
