@@ -86,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
     if args.paths[0] == "merge" and not os.path.exists("merge"):
         from ..matrix.merge import merge
 
-        report = merge(args.paths[1:], args.output, expectations)
+        report = merge(args.paths[1:], args.output, expectations, progress)
     else:
         opts = Options(targets=args.targets.split(",") if args.targets else None,
                        renderers=[r.strip() for r in args.renderers.split(",")] if args.renderers else None,
@@ -113,6 +113,10 @@ def run(args: argparse.Namespace) -> int:
               f"{t['timeout']} timeout, {t['expected-fail']} expected-fail, {t['unsupported']} unsupported; "
               f"{t['unexpected_fail']} unexpected fail, {t['unexpected_pass']} unexpected pass "
               f"({report.get('wall_ms', 0) / 1000:.1f} s) -> {Path(args.output) / 'index.html'}")
+    from ..matrix.summary import never_drawn
+
+    for shader, why in never_drawn(cells).items():
+        progress.line(f"prism matrix: warning: {shader} was never drawn ({why})")
     if args.update_expectations:
         entries = exp_mod.rewrite(exp_path, cells, expectations)
         print(f"prism matrix: wrote {exp_path} ({len(entries)} entries)", file=sys.stderr)
