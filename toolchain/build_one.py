@@ -137,5 +137,6 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
         raise PrismError(Diagnostic(str(out_dir), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
     n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
     targets = sorted({t for p in bundle.programs.values() for t in p.outputs})
-    return f"prism: {bundle.source}: {len(bundle.programs)} program(s), {n_files} stage files " \
+    warned = "".join(f"{w}\n" for w in bundle.warnings)  # located warnings first (gl_PointSize dropped, ...)
+    return warned + f"prism: {bundle.source}: {len(bundle.programs)} program(s), {n_files} stage files " \
            f"({', '.join(targets)}) -> {Path(out_dir)}"

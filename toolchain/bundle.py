@@ -36,6 +36,7 @@ class ProgramBundle:
     reflection: dict = field(default_factory=dict)
     outputs: dict[str, dict[str, StageOutput]] = field(default_factory=dict)  # target -> stage -> output
     descriptors: dict[str, dict] = field(default_factory=dict)  # api -> descriptor
+    warnings: list[str] = field(default_factory=list)  # "FILE:LINE:COL: warning: …" of this program's compile
 
 
 @dataclass

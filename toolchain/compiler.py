@@ -21,6 +21,7 @@ from .errors import PrismError, error
 from .front import load_source
 from .front.model import ProgramSource, SourceUnit
 from .hub.build import build_hub
+from .hub.features import drop_writes, refuse
 from .hub.lines import declaration_line, first_line
 from .options import CompileOptions
 from .pipeline import attach_descriptors
@@ -44,6 +45,7 @@ def compile_source(paths: str | list[str], options: CompileOptions | None = None
     bundle = Bundle(source=unit.path, module=unit.module, programs=programs, options=options.as_dict(),
                     targets=[t.name for t in targets],
                     dependencies=list(unit.dependencies), versions=tool_versions(), unit=unit)
+    bundle.warnings.extend(w for p in programs.values() for w in p.warnings)
     attach_descriptors(bundle)
     return bundle
 
@@ -98,6 +100,9 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
     for stage, spv in hub.items():
         st = prog.stages[stage]
         _native_loader.at(prog, stage)
+        refuse(t, st, spv)  # what the profile says it cannot express: Prism's sentence, before any library
+        spv, dropped = drop_writes(t, st, spv)  # what it ignores anyway (gl_PointSize): dropped, with a warning
+        bundle.warnings.extend(w for w in dropped if w not in bundle.warnings)
         req = EmitRequest(target=t, stage=stage, spirv=spv, program=reflection, fixup=fixup,
                           stage_options=st.options, options=options)
         try:

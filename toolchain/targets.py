@@ -30,6 +30,8 @@ class Target:
     options: dict = field(default_factory=dict)
     thresholds: dict = field(default_factory=dict)
     sokol_define: str = ""
+    cannot: dict = field(default_factory=dict)  # feature key (toolchain.hub.features) -> why, `[cannot]`
+    drop: dict = field(default_factory=dict)    # feature key -> why its writes are dropped, `[drop]`
 
     @property
     def define(self) -> str:
@@ -55,7 +57,8 @@ def _load(directory: str) -> dict[str, Target]:
             descriptor=data.get("descriptor", ""), default=bool(data.get("default", True)),
             order=int(data.get("order", 100)),
             options=dict(data.get("options", {})), thresholds=dict(data.get("thresholds", {})),
-            sokol_define=data.get("sokol_define", ""),
+            sokol_define=data.get("sokol_define", ""), cannot=dict(data.get("cannot", {})),
+            drop=dict(data.get("drop", {})),
         )
         out[t.name] = t
     return out

@@ -656,6 +656,14 @@ fn naga_validate(
     naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(module)
 }
 
+/// What portable WGSL may use: WebGPU core (linear and per-sample interpolation, sample_index) and the
+/// standard `enable` extensions browsers define (dual_source_blending, clip_distances, primitive_index),
+/// whose `enable` naga's writer emits; nothing wgpu-only.
+fn portable_capabilities() -> naga::valid::Capabilities {
+    use naga::valid::Capabilities as C;
+    C::LINEAR_INTERPOLATION | C::MULTISAMPLED_SHADING | C::DUAL_SOURCE_BLENDING | C::CLIP_DISTANCES | C::PRIMITIVE_INDEX
+}
+
 /// SPIR-V -> WGSL via naga, validated. With `portable=True` the module must validate with no
 /// optional capabilities (what browsers accept); failures start with "not expressible in portable WGSL: ".
 #[pyfunction]
@@ -674,7 +682,7 @@ fn spirv_to_wgsl(py: Python<'_>, spirv: &[u8], portable: bool) -> PyResult<Strin
             Err(e) => return Err(format!("naga validation failed: {}", e.as_inner())),
         };
         if portable {
-            if let Err(e) = naga_validate(&module, naga::valid::Capabilities::empty()) {
+            if let Err(e) = naga_validate(&module, portable_capabilities()) {
                 return Err(format!("not expressible in portable WGSL: {}", e.as_inner()));
             }
         }

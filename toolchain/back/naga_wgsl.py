@@ -11,6 +11,7 @@ from ..hub.spirv import Module
 from . import EmitRequest, Emitted
 from .._native_loader import native
 from .spirv import _resources
+from .wgsl_lowering import inline_resource_functions, with_diagnostics
 
 # `enable` extensions that WebGPU implementations (browsers) define.
 _STANDARD_ENABLES = {"f16", "clip_distances", "dual_source_blending", "subgroups", "primitive_index"}
@@ -31,6 +32,7 @@ def emit(req: EmitRequest) -> Emitted:
         clip_space_fixup(mod, flip_y=req.fixup["flip_y"], z=req.fixup["z"])
         data = mod.to_bytes()
     portable = bool(req.target.options.get("portable", True))
+    data = inline_resource_functions(data, "vulkan" + (req.options.vulkan_version if req.options else "1.1"))
     code = native().spirv_to_wgsl(data, portable)
     if portable:
         for ext in re.findall(r"^\s*enable\s+([\w, ]+);", code, re.M):
@@ -42,7 +44,7 @@ def emit(req: EmitRequest) -> Emitted:
                 if "vertex" in sb.get("stages", []) and not sb.get("readonly", False):
                     raise NotPortable(f"not expressible in portable WGSL: storage buffer '{sb['name']}' is "
                                       "read_write in the vertex stage (WebGPU allows only read-only there)", sb["name"])
-    return Emitted(code=_align_struct_members(code, req.program), entry=req.program["stages"][req.stage]["entry"])
+    return Emitted(code=with_diagnostics(_align_struct_members(code, req.program)), entry=req.program["stages"][req.stage]["entry"])
 
 
 def _align_struct_members(code: str, program: dict) -> str:

@@ -29,7 +29,7 @@ _STORAGE = {"uniform", "in", "out", "buffer", "attribute", "varying", "shared", 
 _INTERP = {"flat", "smooth", "noperspective"}
 _OTHER_QUALS = {"centroid", "sample", "patch", "invariant", "precise", "highp", "mediump", "lowp", "readonly",
                 "writeonly", "coherent", "volatile", "restrict"}
-_OPAQUE_RE = re.compile(r"(?:[iu]?(?:sampler|image|texture)\w*|sampler|samplerShadow|atomic_uint|subpassInput\w*)\Z")
+_OPAQUE_RE = re.compile(r"(?:[iu]?(?:sampler|image|texture)\w*|sampler|samplerShadow|atomic_uint|subpassInput\w*|accelerationStructure\w*)\Z")
 _MAT_RE = re.compile(r"d?mat([234])(?:x[234])?\Z")
 _DEFINE_RE = re.compile(r"^[ \t]*#[ \t]*define[ \t]+([A-Za-z_]\w*)[ \t]+(\d+)[uU]?[ \t]*(?://.*)?$", re.M)
 _PRAGMA_RE = re.compile(r"^[ \t]*#[ \t]*pragma[ \t]+prism[ \t]+@?pipeline\b([^\n]*)$", re.M)

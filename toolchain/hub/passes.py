@@ -54,6 +54,8 @@ def classify_resources(mod: Module) -> list[Resource]:
         if storage not in (SC.UniformConstant, SC.Uniform, SC.StorageBuffer):
             continue
         pointee = types[ptr_type].operands[2]
+        if pointee not in types:  # a type Prism has no resource kind for (acceleration structures)
+            continue
         base, dims = _unwrap_arrays(types, pointee)
         t = types[base]
         d = decos.get(var_id, {})

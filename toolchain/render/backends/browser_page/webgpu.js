@@ -12,7 +12,10 @@
     if (!navigator.gpu) prism.fail("navigator.gpu is missing (WebGPU disabled, or not a secure context)");
     adapter = await navigator.gpu.requestAdapter();
     if (!adapter) prism.fail("navigator.gpu.requestAdapter() gave no adapter");
-    device = await adapter.requestDevice();
+    // The optional features behind WGSL's standard `enable` extensions, where the adapter has them
+    // (portable WGSL may use them: dual_source_blending, clip_distances, primitive_index, f16).
+    const wanted = ["dual-source-blending", "clip-distances", "primitive-index", "shader-f16"];
+    device = await adapter.requestDevice({requiredFeatures: wanted.filter((f) => adapter.features.has(f))});
     device.addEventListener("uncapturederror", (e) => errors.push(e.error.message));
     device.lost.then((info) => errors.push(`device lost: ${info.reason} ${info.message}`));
     return device;

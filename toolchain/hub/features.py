@@ -1,0 +1,304 @@
+"""The shader features Prism knows by name: how each is found in a stage's hub SPIR-V and where it is
+in the user's source. A target profile lists what it cannot express (`[cannot]` in targets/*.toml:
+feature key -> why); `refuse()` turns a use of one of those into Prism's own sentence at the user's
+line — "target wgsl cannot express subpass inputs (input attachment 'samplerPosition',
+deferred.frag:5)" — before any library sees the module. docs/features.md is the table of the same
+keys per target; tests/corpus/ holds one shader per key.
+
+    used_features(spirv) -> {key: Finding}      # what a stage uses
+    refuse(target, stage_source, spirv)          # raise PrismError if the target cannot express one
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from ..errors import error
+from ..front.model import StageSource
+from .lines import first_line
+from .spirv import Dec, Module, Op
+
+# SPIR-V enumerants (unified spec numbering) the table below uses.
+_OP_EXTENSION, _OP_EXT_INST_IMPORT, _OP_EXT_INST = 10, 11, 12
+_OP_TYPE_FLOAT, _OP_TYPE_INT = 22, 21
+_OP_DEMOTE = 5380
+_BUILTIN_NAMES = {1: "gl_PointSize", 3: "gl_ClipDistance", 4: "gl_CullDistance", 7: "gl_PrimitiveID",
+                  15: "gl_FragCoord", 16: "gl_PointCoord", 18: "gl_SampleID", 19: "gl_SamplePosition",
+                  20: "gl_SampleMask", 4440: "gl_ViewIndex", 4444: "gl_ShadingRateEXT",
+                  4432: "gl_PrimitiveShadingRateEXT"}
+_DEC_INDEX = 32
+_EXEC_EARLY_FRAGMENT_TESTS = 9
+
+
+@dataclass(frozen=True)
+class Feature:
+    """One feature: `name` is what the sentence says ("subpass inputs"), `what` what the blamed
+    identifier is ("input attachment"); the SPIR-V signs of its use (any one suffices); `source` a
+    pattern that finds it in the user's text (the identifier is tried first)."""
+
+    key: str
+    name: str
+    what: str
+    capabilities: tuple[int, ...] = ()
+    builtins: tuple[int, ...] = ()        # used (loaded, stored, accessed), not merely declared
+    extensions: tuple[str, ...] = ()      # OpExtension / OpExtInstImport names
+    image_dims: tuple[int, ...] = ()      # OpTypeImage Dim
+    decorations: tuple[int, ...] = ()     # on a global variable
+    execution_modes: tuple[int, ...] = ()
+    opcodes: tuple[int, ...] = ()
+    source: str = ""
+
+
+FEATURES: dict[str, Feature] = {f.key: f for f in (
+    # whole stages: refused by the profile's `stages`, "target T cannot express compute shaders (program 'p')"
+    Feature("compute_shader", "compute shaders", "stage"),
+    Feature("geometry_shader", "geometry shaders", "stage"),
+    Feature("subpass_input", "subpass inputs", "input attachment", capabilities=(40,), image_dims=(6,),
+            source=r"\bsubpassInput\w*\b"),
+    Feature("point_coord", "point coordinates", "builtin", builtins=(16,), source=r"\bgl_PointCoord\b"),
+    Feature("point_size", "point sizes", "builtin", builtins=(1,), source=r"\bgl_PointSize\b"),
+    Feature("ray_tracing", "ray tracing", "type",
+            capabilities=(4471, 4472, 4478, 4479, 5340), source=r"\b(?:rayQuery\w*|accelerationStructureEXT|traceRayEXT)\b"),
+    Feature("mesh_shader", "mesh shaders", "stage", capabilities=(5266, 5283), source=r"\bgl_MeshVerticesEXT\b"),
+    Feature("buffer_reference", "buffer references", "buffer reference", capabilities=(5347,),
+            source=r"\bbuffer_reference\b"),
+    Feature("debug_printf", "debug printf", "call", extensions=("NonSemantic.DebugPrintf",),
+            source=r"\bdebugPrintfEXT\b"),
+    Feature("shading_rate", "variable-rate shading", "builtin", capabilities=(4422,), builtins=(4444, 4432),
+            source=r"\bgl_(?:Primitive)?ShadingRateEXT\b"),
+    Feature("demote_to_helper", "demote to helper invocation", "statement", capabilities=(5379,),
+            opcodes=(_OP_DEMOTE,), source=r"\bdemote\b"),
+    Feature("descriptor_indexing", "runtime descriptor arrays", "resource array",
+            capabilities=(5302, 5301), source=r"\bnonuniformEXT\b|\[\s*\]\s*;"),
+    Feature("multiview", "multiview", "builtin", capabilities=(4439,), builtins=(4440,), source=r"\bgl_ViewIndex\b"),
+    Feature("fp64", "64-bit floats", "type", capabilities=(10,), source=r"\b(?:double|d(?:vec|mat)\d)\b"),
+    Feature("int64", "64-bit integers", "type", capabilities=(11,), source=r"\bu?int64_t\b|\b[ui]64vec\d\b"),
+    Feature("float16", "16-bit floats", "type", capabilities=(9,), source=r"\bfloat16_t\b|\bf16vec\d\b"),
+    Feature("subgroup_operations", "subgroup operations", "call", capabilities=(61, 62, 63, 64, 65, 66, 67, 68),
+            source=r"\bsubgroup\w+\b|\bgl_Subgroup\w+\b"),
+    Feature("sample_position", "sample positions", "builtin", builtins=(19,), source=r"\bgl_SamplePosition\b"),
+    Feature("sample_index", "per-sample shading", "builtin", builtins=(18,), source=r"\bgl_SampleID\b"),
+    Feature("sample_mask", "sample masks", "builtin", builtins=(20,), source=r"\bgl_SampleMask(?:In)?\b"),
+    Feature("clip_distance", "clip distances", "builtin", builtins=(3,), source=r"\bgl_ClipDistance\b"),
+    Feature("primitive_id", "primitive ids in fragment shaders", "builtin", builtins=(7,), source=r"\bgl_PrimitiveID\b"),
+    Feature("dual_source_blending", "dual-source blending", "output", decorations=(_DEC_INDEX,),
+            source=r"\bindex\s*=\s*1\b"),
+    Feature("early_fragment_tests", "forced early fragment tests", "layout", execution_modes=(_EXEC_EARLY_FRAGMENT_TESTS,),
+            source=r"\bearly_fragment_tests\b"),
+    Feature("texture_gather", "texture gathers", "call", opcodes=(96, 97), source=r"\btextureGather\w*\b"),
+    Feature("texture_multisample", "multisampled textures", "texture", source=r"\b\w*sampler2DMS\w*\b|\btexture2DMS\w*\b"),
+)}
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One use of a feature: the identifier to blame (a variable or builtin name, may be empty)."""
+
+    key: str
+    ident: str = ""
+
+
+def used_features(spirv: bytes | Module) -> dict[str, Finding]:
+    """The known features a stage's SPIR-V uses, each with the identifier to blame."""
+    mod = spirv if isinstance(spirv, Module) else Module.from_bytes(spirv)
+    names = mod.names()
+    caps, exts, modes, ops = set(), set(), set(), set()
+    dims: dict[int, int] = {}  # image type id -> Dim
+    for ins in mod.instructions:
+        if ins.opcode == Op.Capability:
+            caps.add(ins.operands[0])
+        elif ins.opcode == _OP_EXTENSION:
+            exts.add(ins.string_at(0)[0])
+        elif ins.opcode == _OP_EXT_INST_IMPORT:
+            exts.add(ins.string_at(1)[0])
+        elif ins.opcode == Op.ExecutionMode and len(ins.operands) > 1:
+            modes.add(ins.operands[1])
+        elif ins.opcode == Op.TypeImage:
+            dims[ins.operands[0]] = ins.operands[2]
+        else:
+            ops.add(ins.opcode)
+    builtins = _used_builtins(mod)
+    multisampled = _multisampled_images(mod)
+    variables = _variables_by_type(mod)
+    decorated = {}
+    for ins in mod.instructions:
+        if ins.opcode == Op.Decorate and ins.operands[1] == _DEC_INDEX and ins.operands[2:3] != [0]:
+            decorated[_DEC_INDEX] = names.get(ins.operands[0], "")
+    out: dict[str, Finding] = {}
+    for f in FEATURES.values():
+        ident = None
+        for b in f.builtins:
+            if b in builtins:
+                ident = _BUILTIN_NAMES.get(b, "")
+                break
+        if ident is None:
+            for type_id, dim in dims.items():
+                if dim in f.image_dims:
+                    ident = next((names.get(v, "") for v in variables.get(type_id, ())), "")
+                    break
+        if ident is None and f.key == "texture_multisample" and multisampled:
+            ident = multisampled
+        if ident is None and any(d in decorated for d in f.decorations):
+            ident = next(decorated[d] for d in f.decorations if d in decorated)
+        if ident is None and (caps & set(f.capabilities) or exts & set(f.extensions)
+                              or modes & set(f.execution_modes) or ops & set(f.opcodes)):
+            ident = ""
+        if f.builtins and not f.capabilities and ident == "":
+            ident = None  # a builtin feature counts only where the builtin is used
+        if ident is not None:
+            out[f.key] = Finding(f.key, ident)
+    return out
+
+
+def _used_builtins(mod: Module) -> set[int]:
+    """Builtins the functions reach: whole builtin variables loaded or stored, and builtin members of
+    gl_PerVertex-style blocks reached through an access chain (declared-only members do not count)."""
+    decos = mod.decorations()
+    mdecos = mod.member_decorations()
+    types = mod.types()
+    used = mod.used_ids()
+    consts = {i.operands[1]: i.operands[2] for i in mod.instructions if i.opcode == Op.Constant and len(i.operands) > 2}
+    out: set[int] = set()
+    block_of: dict[int, tuple[int, bool]] = {}  # variable -> (struct type, arrayed)
+    for var in mod.global_variables():
+        var_id = var.operands[1]
+        if Dec.BuiltIn in decos.get(var_id, {}) and var_id in used:
+            out.add(decos[var_id][Dec.BuiltIn][0])
+        ptr = types.get(var.operands[0])
+        t = types.get(ptr.operands[2]) if ptr is not None and ptr.opcode == Op.TypePointer else None
+        arrayed = False
+        while t is not None and t.opcode in (Op.TypeArray, Op.TypeRuntimeArray):
+            t, arrayed = types.get(t.operands[1]), True
+        if t is not None and t.opcode == Op.TypeStruct:
+            block_of[var_id] = (t.operands[0], arrayed)
+    for ins in mod.instructions:
+        if ins.opcode in (Op.AccessChain, Op.InBoundsAccessChain) and ins.operands[2] in block_of:
+            struct_id, arrayed = block_of[ins.operands[2]]
+            idx = ins.operands[3 + (1 if arrayed else 0):]
+            if idx and idx[0] in consts:
+                builtin = mdecos.get((struct_id, consts[idx[0]]), {}).get(Dec.BuiltIn)
+                if builtin:
+                    out.add(builtin[0])
+    return out
+
+
+def _variables_by_type(mod: Module) -> dict[int, list[int]]:
+    """Image (or sampled-image) type id -> the global variables of that type (arrays unwrapped)."""
+    types = mod.types()
+    out: dict[int, list[int]] = {}
+    for var in mod.global_variables():
+        ptr = types.get(var.operands[0])
+        t = types.get(ptr.operands[2]) if ptr is not None else None
+        while t is not None and t.opcode in (Op.TypeArray, Op.TypeRuntimeArray, Op.TypeSampledImage):
+            t = types.get(t.operands[1])
+        if t is not None:
+            out.setdefault(t.operands[0], []).append(var.operands[1])
+    return out
+
+
+def _multisampled_images(mod: Module) -> str:
+    """The name of a sampled (not storage) multisampled image variable, else ""."""
+    ms = {i.operands[0] for i in mod.instructions if i.opcode == Op.TypeImage and i.operands[5] == 1
+          and i.operands[7] != 2}
+    if not ms:
+        return ""
+    names = mod.names()
+    for type_id, vs in _variables_by_type(mod).items():
+        if type_id in ms and vs:
+            return names.get(vs[0], "") or "?"
+    return "?"
+
+
+def locate(st: StageSource, feature: Feature, ident: str) -> tuple[str, int, int, str]:
+    """(file, line, col, matched text) of the feature's use in the user's source: the blamed identifier
+    where the feature's pattern matches on its line, else the pattern's first match, else the stage's
+    first line."""
+    lines = st.glsl.splitlines()
+    pat = re.compile(feature.source) if feature.source else None
+    for want_ident in (True, False):
+        for i, text in enumerate(lines, start=1):
+            code = text.split("//", 1)[0]
+            if code.lstrip().startswith("#extension"):
+                continue
+            m = pat.search(code) if pat else None
+            if m is None or (want_ident and ident and not re.search(rf"\b{re.escape(ident)}\b", code)):
+                continue
+            file, line = st.origin(i)
+            return file, line, m.start() + 1, m.group(0)
+    return st.file, first_line(st), 1, ""
+
+
+def refuse(target, st: StageSource, spirv: bytes) -> None:
+    """Raise Prism's sentence when `target` (a Target) cannot express a feature this stage uses."""
+    cannot = getattr(target, "cannot", None) or {}
+    if not cannot:
+        return
+    found = used_features(spirv)
+    for key, why in cannot.items():
+        finding = found.get(key)
+        if finding is None:
+            continue
+        f = FEATURES[key]
+        file, line, col, text = locate(st, f, finding.ident)
+        ident = finding.ident or (text if re.fullmatch(r"\w+", text) else "")
+        blame = f"{f.what} '{ident}', " if ident else ""
+        where = f"{file.rsplit('/', 1)[-1]}:{line}"
+        raise error(file, line, col, f"target {target.name} cannot express {f.name} ({blame}{where})"
+                                     + (f": {why}" if why else ""))
+
+
+# ---- dropping what a target ignores anyway ------------------------------------------------------
+# A profile's `[drop]` table (feature key -> why) names builtin outputs the target has no place for and
+# whose value cannot change its image (WebGPU and Direct3D points are always one pixel): their writes
+# are removed from the stage's SPIR-V with a warning at the user's line, and the compile goes on.
+
+def _builtin_pointers(mod: Module, builtin: int) -> set[int]:
+    """Ids of the pointers to `builtin`: its variable, or access chains to its gl_PerVertex member."""
+    decos = mod.decorations()
+    mdecos = mod.member_decorations()
+    types = mod.types()
+    consts = {i.operands[1]: i.operands[2] for i in mod.instructions if i.opcode == Op.Constant and len(i.operands) > 2}
+    out: set[int] = set()
+    blocks: dict[int, int] = {}  # variable -> member index of the builtin
+    for var in mod.global_variables():
+        var_id = var.operands[1]
+        if decos.get(var_id, {}).get(Dec.BuiltIn) == [builtin]:
+            out.add(var_id)
+        ptr = types.get(var.operands[0])
+        t = types.get(ptr.operands[2]) if ptr is not None and ptr.opcode == Op.TypePointer else None
+        if t is not None and t.opcode == Op.TypeStruct:
+            for (sid, index), d in mdecos.items():
+                if sid == t.operands[0] and d.get(Dec.BuiltIn) == [builtin]:
+                    blocks[var_id] = index
+    for ins in mod.instructions:
+        if ins.opcode in (Op.AccessChain, Op.InBoundsAccessChain) and ins.operands[2] in blocks:
+            idx = ins.operands[3:]
+            if idx and consts.get(idx[0]) == blocks[ins.operands[2]]:
+                out.add(ins.operands[1])
+    return out
+
+
+def drop_writes(target, st: StageSource, spirv: bytes) -> tuple[bytes, list[str]]:
+    """Remove the stage's writes to the builtins of the profile's `[drop]` features. Returns the
+    SPIR-V (unchanged when nothing is dropped) and one warning ("FILE:LINE:COL: warning: …") per feature."""
+    drop = getattr(target, "drop", None) or {}
+    if not drop:
+        return spirv, []
+    found = used_features(spirv)
+    keys = [k for k in drop if k in found and FEATURES[k].builtins]
+    if not keys:
+        return spirv, []
+    mod = Module.from_bytes(spirv)
+    warnings = []
+    for key in keys:
+        f = FEATURES[key]
+        for builtin in f.builtins:
+            ptrs = _builtin_pointers(mod, builtin)
+            chains = {p for p in ptrs if p not in {v.operands[1] for v in mod.global_variables()}}
+            mod.instructions = [i for i in mod.instructions if not (
+                (i.opcode == Op.Store and i.operands[0] in ptrs)
+                or (i.opcode in (Op.AccessChain, Op.InBoundsAccessChain) and i.operands[1] in chains))]
+        file, line, col, _text = locate(st, f, found[key].ident)
+        warnings.append(f"{file}:{line}:{col}: warning: target {target.name} cannot express {f.name}: the write to "
+                        f"{found[key].ident or f.key} is dropped ({drop[key]})")
+    return mod.to_bytes(), warnings
