@@ -286,13 +286,16 @@ def test_every_cannot_key_is_a_known_feature():
 def test_every_header_claim_holds(corpus):
     bad = []
     for p, res in corpus.items():
-        for t, r in res.items():
+        problems = mismatches(p, read_header(p), res)
+        for t in res:
             pending = PENDING.get((p.name, t))
-            problems = mismatches(p, read_header(p), {t: r})
-            if pending and not problems:
+            if pending is None:
+                continue
+            about_t = [m for m in problems if re.match(rf"{re.escape(p.name)}: (?:claims )?{re.escape(t)}\b", m)]
+            if not about_t:
                 bad.append(f"{p.name}: {t} holds now: remove its PENDING entry ({pending})")
-            elif not pending:
-                bad += problems
+            problems = [m for m in problems if m not in about_t]
+        bad += problems
     assert not bad, "\n".join(bad)
 
 
