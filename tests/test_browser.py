@@ -215,20 +215,33 @@ def test_tampered_descriptor_fails_exactly_its_consumers(cube, tmp_path, tamper,
             assert c.status == "fail" and any(r.startswith("golden:") for r in c.reasons), c.reasons
 
 
-def test_wgsl_only_tint_rejects_fails_only_chromium_webgpu(tmp_path):
-    """texture() in varying-dependent control flow: naga (compile, wgpu) accepts the WGSL, Tint does not."""
+def test_nonuniform_texture_sample_passes_on_every_renderer(tmp_path):
+    """texture() in varying-dependent control flow: naga accepts it and so does Tint now, since every
+    WGSL module starts with `diagnostic(off, derivative_uniformity);` (issue #12)."""
     src = DATA / "nonuniform_sample.glsl"
     report = validate(str(src), out_dir=str(tmp_path / "rep"))
-    assert _failed(report) == {"chromium-webgpu/wgsl"}, _why(report)
-    cell = next(c for c in report.cells if c.renderer == "chromium-webgpu")
-    assert cell.status == "error"
-    why = cell.reasons[-1]
-    # located at the fragment stage in the source, naming the emitted line and Tint's reason
+    assert _failed(report) == set(), _why(report)
+    assert {c.status for c in report.cells if c.renderer in ("wgpu", "chromium-webgpu")} == {"pass"}, _why(report)
+
+
+def test_tint_uniformity_error_is_located(tmp_path):
+    """Without the directive Tint rejects the same module: its message is located at the fragment stage
+    in the source and names the emitted line (the browser renderer's own diagnostics)."""
+    src = DATA / "nonuniform_sample.glsl"
+    art = tmp_path / "art"
+    assert prism("compile", src, "--targets", "wgsl", "-o", art).returncode == 0
+    fs = art / "nonuniform_sample" / "fragment.wgsl.wgsl"
+    fs.write_text(fs.read_text().replace("diagnostic(off, derivative_uniformity);\n", "", 1))
+    res = run_renderer("chromium-webgpu", {"op": "draw", "artifacts": str(art), "target": "wgsl",
+                                           "scene": str(DATA / "nonuniform_sample.scene.toml"),
+                                           "out_dir": str(tmp_path)}, 120)
+    if res["status"] == "unavailable":
+        pytest.skip(res["message"])
+    assert res["status"] == "error", res
+    why = res.get("message", "")
     fs_line = src.read_text().splitlines().index("@fs fs") + 2
     assert f"{src}:{fs_line}:1: error: target wgsl (fragment): Tint" in why, why
     assert re.search(rf"nonuniform_sample/fragment\.wgsl\.wgsl:\d+:\d+: {re.escape(UNIFORMITY)}", why), why
-    assert "note:" in why and "non-uniform" in why
-    assert {c.status for c in report.cells if c.renderer == "wgpu"} == {"pass"}
 
 
 def test_angle_compile_error_is_located(cube, tmp_path):
