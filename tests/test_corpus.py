@@ -154,6 +154,16 @@ def glslang_validator(code: str, stage: str, tmp: Path) -> str | None:
 
 
 def naga_cli(code: str, tmp: Path) -> str | None:
+    """The naga command-line tool's parse + validation (ci/bootstrap installs it); where it is missing,
+    the native core's naga reads the written WGSL back (parse + validate, all capabilities)."""
+    if shutil.which("naga") is None:
+        from toolchain._native_loader import native
+
+        try:
+            native().wgsl_entry_points(code)
+        except native().NativeError as e:
+            return str(e)
+        return None
     f = tmp / "check.wgsl"
     f.write_text(code)
     return _run(["naga", str(f)])

@@ -1,0 +1,81 @@
+"""Prism's own sentences for what a target cannot express (toolchain/hub/features.py + the profiles'
+`[cannot]` / `[drop]` tables), through the CLI from a temporary directory with relative paths."""
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from toolchain.hub.features import used_features
+
+from .conftest import ROOT, prism
+
+CORPUS = ROOT / "tests" / "corpus"
+
+
+def _copy(name: str, tmp_path: Path) -> str:
+    shutil.copy(CORPUS / name, tmp_path / name)
+    return name
+
+
+def _line_of(name: str, text: str) -> int:
+    return next(i for i, t in enumerate((CORPUS / name).read_text().splitlines(), 1) if text in t)
+
+
+def test_subpass_input_on_wgsl_is_prisms_sentence_at_the_declaration(tmp_path):
+    src = _copy("deferred_composition.frag", tmp_path)
+    r = prism("compile", src, "--targets", "wgsl", "-o", "out", cwd=tmp_path)
+    assert r.returncode == 1, r.stderr
+    line = _line_of(src, "subpassInput samplerPosition")
+    assert r.stderr.strip() == (
+        f"{src}:{line}:66: error: target wgsl cannot express subpass inputs (input attachment 'samplerPosition', "
+        f"{src}:{line}): WebGPU has no input attachments"), r.stderr
+    assert "Traceback" not in r.stderr and "Global variable" not in r.stderr and "naga" not in r.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_target_that_can_express_it_compiles(tmp_path):
+    src = _copy("deferred_composition.frag", tmp_path)
+    r = prism("compile", src, "--targets", "spirv,glsl450,msl,hlsl6", "-o", "out", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "texelFetch(samplerPosition, ivec2(gl_FragCoord.xy), 0)" in \
+        (tmp_path / "out" / "deferred_composition" / "fragment.glsl450.glsl").read_text()
+
+
+def test_point_size_write_is_dropped_with_a_located_warning(tmp_path):
+    src = _copy("point_sprite.vert", tmp_path)
+    r = prism("compile", src, "--targets", "wgsl,glsl330", "-o", "out", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    line = _line_of(src, "gl_PointSize =")
+    assert (f"{src}:{line}:5: warning: target wgsl cannot express point sizes: the write to gl_PointSize is "
+            "dropped (WebGPU points are always one pixel)") in r.stderr, r.stderr
+    assert "glsl330" not in r.stderr.split("prism:")[0]  # GL keeps it: no warning for glsl330
+    wgsl = (tmp_path / "out" / "point_sprite" / "vertex.wgsl.wgsl").read_text()
+    assert "gl_PointSize =" not in wgsl and "@builtin(position)" in wgsl
+    assert "gl_PointSize = " in (tmp_path / "out" / "point_sprite" / "vertex.glsl330.glsl").read_text()
+
+
+def test_the_refusal_is_the_profiles_data(tmp_path):
+    """A profile that lists a feature in `[cannot]` refuses it, with no code change: here a copy of the
+    SPIR-V profile that cannot express point coordinates."""
+    targets = tmp_path / "targets"
+    shutil.copytree(ROOT / "targets", targets)
+    spirv = targets / "spirv.toml"
+    spirv.write_text(spirv.read_text() + '\n[cannot]\npoint_coord = "this profile says so"\n')
+    src = _copy("point_coord.frag", tmp_path)
+    r = prism("compile", src, "--targets", "spirv", "-o", "out", cwd=tmp_path, env={"PRISM_TARGETS_DIR": str(targets)})
+    assert r.returncode == 1
+    line = _line_of(src, "gl_PointCoord * 2.0")
+    assert (f"{src}:{line}:14: error: target spirv cannot express point coordinates (builtin 'gl_PointCoord', "
+            f"{src}:{line}): this profile says so") in r.stderr, r.stderr
+    assert prism("compile", src, "--targets", "spirv", "-o", "out", cwd=tmp_path).returncode == 0
+
+
+def test_declared_builtins_are_not_uses(tmp_path):
+    """glslang declares gl_PointSize and gl_ClipDistance in every gl_PerVertex: only written ones count."""
+    out = tmp_path / "o"
+    assert prism("compile", CORPUS / "fullscreen_triangle.vert", "--targets", "spirv", "-o", out).returncode == 0
+    spv = (out / "fullscreen_triangle" / "vertex.spirv.spv").read_bytes()
+    assert used_features(spv) == {}
+    assert prism("compile", CORPUS / "clip_distance.vert", "--targets", "spirv", "-o", out).returncode == 0
+    found = used_features((out / "clip_distance" / "vertex.spirv.spv").read_bytes())
+    assert set(found) == {"clip_distance"} and found["clip_distance"].ident == "gl_ClipDistance"
