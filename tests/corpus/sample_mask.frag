@@ -1,7 +1,6 @@
 // feature: sample_mask
 // cannot: essl300 sample_mask
 // cannot: glsl330 sample_mask
-// cannot: wgsl sample_mask
 // Alpha to coverage by hand: the output sample mask keeps the covered samples that pass a dither.
 #version 450
 
