@@ -11,7 +11,9 @@ Every other default target must compile, and then its output must pass the indep
 spirv-val (SPIR-V), glslangValidator (GLSL / GLSL ES), the naga CLI (WGSL) and Tint through headless
 Chromium's WebGPU `createShaderModule` + `getCompilationInfo` (WGSL; one browser for all files).
 
-`python3 -m tests.test_corpus` prints the numbers per target and the compile time per file.
+`python3 -m tests.test_corpus` prints the numbers per target and the compile time per file;
+`python3 -m tests.test_corpus --suggest` the `// cannot:` lines today's refusals imply where a header
+differs (review them after adding a target or a `[cannot]` entry).
 """
 from __future__ import annotations
 
@@ -280,6 +282,29 @@ def test_every_feature_is_a_row_and_every_row_has_a_corpus_file():
     assert rows - used == set(), f"rows of docs/features.md without a corpus file: {sorted(rows - used)}"
 
 
+def doc_cells() -> dict[tuple[str, str], str]:
+    """(feature key, target) -> cell text, from every table of docs/features.md (its header row names
+    the targets)."""
+    cells: dict[tuple[str, str], str] = {}
+    targets: list[str] = []
+    for line in FEATURES_DOC.read_text(encoding="utf-8").splitlines():
+        if line.startswith("| feature |"):
+            targets = [c.strip() for c in line.strip().strip("|").split("|")][1:-1]
+        m = re.match(r"^\|\s*`([a-z0-9_]+)`\s*\|(.*)\|\s*$", line)
+        if m and targets:
+            for t, v in zip(targets, (c.strip() for c in m.group(2).split("|"))):
+                cells[(m.group(1), t)] = v
+    return cells
+
+
+def test_the_table_says_cannot_exactly_where_the_corpus_claims_it():
+    cells = doc_cells()
+    said = {kt for kt, v in cells.items() if v.startswith("cannot")}
+    claimed = {(k, t) for p in corpus_files() for t, k in read_header(p).cannot.items() if (k, t) in cells}
+    assert said - claimed == set(), f"docs/features.md says cannot, no corpus file claims it: {sorted(said - claimed)}"
+    assert claimed - said == set(), f"a corpus file claims cannot, docs/features.md does not: {sorted(claimed - said)}"
+
+
 def test_every_cannot_key_is_a_known_feature():
     """The profiles' `[cannot]` tables and the corpus' `cannot:` claims name features Prism knows."""
     from toolchain.hub.features import FEATURES
@@ -361,8 +386,22 @@ def test_tampered_outputs_are_rejected(corpus, tmp_path):
 
 
 # ---------------------------------------------------------------------------------- the report
-def main() -> int:
-    """Numbers per target (compiled / refused / accepted by each checker) and the time per file."""
+def suggested_claims(path: Path, results: dict[str, Result]) -> list[str]:
+    """The `// cannot:` lines today's refusals imply for `path` (to review, e.g. after adding a target)."""
+    from toolchain.hub.features import FEATURES
+
+    by_name = sorted(((f.name, k) for k, f in FEATURES.items()), key=lambda nk: -len(nk[0]))
+    out = []
+    for t, res in sorted(results.items()):
+        for d in res.diagnostics[:1]:
+            key = next((k for n, k in by_name if d.message.startswith(f"target {t} cannot express {n} (")), None)
+            out.append(f"// cannot: {t} {key}" if key else f"// ? {t}: {d.message[:120]}")
+    return out
+
+
+def main(argv: list[str]) -> int:
+    """Numbers per target (compiled / refused / accepted by each checker) and the time per file;
+    `--suggest`: the `// cannot:` lines each file's refusals imply, where they differ from its header."""
     from toolchain.targets import default_targets
 
     sys.path.insert(0, str(ROOT))
@@ -370,6 +409,12 @@ def main() -> int:
     t0 = time.perf_counter()
     results = {p: compile_file(p, targets) for p in corpus_files()}
     compile_s = time.perf_counter() - t0
+    if "--suggest" in argv:
+        for p, r in results.items():
+            lines = suggested_claims(p, r)
+            if set(lines) != {f"// cannot: {t} {k}" for t, k in read_header(p).cannot.items()}:
+                print(f"{p.name}:", *lines, sep="\n  ")
+        return 0
     tmp = Path(tempfile.mkdtemp(prefix="prism-corpus-"))
     try:
         t1 = time.perf_counter()
@@ -393,4 +438,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))

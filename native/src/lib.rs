@@ -657,11 +657,12 @@ fn naga_validate(
 }
 
 /// What portable WGSL may use: WebGPU core (linear and per-sample interpolation, sample_index) and the
-/// standard `enable` extensions browsers define (dual_source_blending, clip_distances, primitive_index),
+/// standard `enable` extensions browsers define (dual_source_blending, clip_distances, primitive_index, f16),
 /// whose `enable` naga's writer emits; nothing wgpu-only.
 fn portable_capabilities() -> naga::valid::Capabilities {
     use naga::valid::Capabilities as C;
     C::LINEAR_INTERPOLATION | C::MULTISAMPLED_SHADING | C::DUAL_SOURCE_BLENDING | C::CLIP_DISTANCES | C::PRIMITIVE_INDEX
+        | C::SHADER_FLOAT16
 }
 
 /// SPIR-V -> WGSL via naga, validated. With `portable=True` the module must validate with no

@@ -1,7 +1,6 @@
 // feature: float16 compute_shader
 // cannot: essl300 compute_shader
 // cannot: glsl330 compute_shader
-// cannot: wgsl float16
 // Half-precision arithmetic (GL_EXT_shader_explicit_arithmetic_types_float16) for a tone-mapping kernel.
 #version 450
 #extension GL_EXT_shader_explicit_arithmetic_types_float16 : require
