@@ -21,24 +21,29 @@ def _line_of(name: str, text: str) -> int:
     return next(i for i, t in enumerate((CORPUS / name).read_text().splitlines(), 1) if text in t)
 
 
-def test_subpass_input_on_wgsl_is_prisms_sentence_at_the_declaration(tmp_path):
-    src = _copy("deferred_composition.frag", tmp_path)
+def test_point_coord_on_wgsl_is_prisms_sentence_at_the_use(tmp_path):
+    src = _copy("point_coord.frag", tmp_path)
     r = prism("compile", src, "--targets", "wgsl", "-o", "out", cwd=tmp_path)
     assert r.returncode == 1, r.stderr
-    line = _line_of(src, "subpassInput samplerPosition")
+    line = _line_of(src, "gl_PointCoord * 2.0")
     assert r.stderr.strip() == (
-        f"{src}:{line}:66: error: target wgsl cannot express subpass inputs (input attachment 'samplerPosition', "
-        f"{src}:{line}): WebGPU has no input attachments"), r.stderr
-    assert "Traceback" not in r.stderr and "Global variable" not in r.stderr and "naga" not in r.stderr
+        f"{src}:{line}:14: error: target wgsl cannot express point coordinates (builtin 'gl_PointCoord', "
+        f"{src}:{line}): WebGPU points are always one pixel, with no point coordinate"), r.stderr
+    assert "Traceback" not in r.stderr and "naga" not in r.stderr and "Unsupported builtin" not in r.stderr
     assert not (tmp_path / "out").exists()
 
 
-def test_a_target_that_can_express_it_compiles(tmp_path):
+def test_subpass_inputs_reach_every_target(tmp_path):
+    """SPIRV-Cross reads a subpass input as a texel at the fragment's position for GL, Metal and D3D;
+    the WGSL emitter does the same before naga (WebGPU has no input attachments)."""
     src = _copy("deferred_composition.frag", tmp_path)
-    r = prism("compile", src, "--targets", "spirv,glsl450,msl,hlsl6", "-o", "out", cwd=tmp_path)
+    r = prism("compile", src, "-o", "out", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    assert "texelFetch(samplerPosition, ivec2(gl_FragCoord.xy), 0)" in \
-        (tmp_path / "out" / "deferred_composition" / "fragment.glsl450.glsl").read_text()
+    out = tmp_path / "out" / "deferred_composition"
+    assert "texelFetch(samplerPosition, ivec2(gl_FragCoord.xy), 0)" in (out / "fragment.glsl450.glsl").read_text()
+    wgsl = (out / "fragment.wgsl.wgsl").read_text()
+    assert "var samplerPosition: texture_2d<f32>;" in wgsl and "textureLoad(samplerPosition, vec2<i32>(" in wgsl
+    assert "@builtin(position)" in wgsl
 
 
 def test_point_size_write_is_dropped_with_a_located_warning(tmp_path):

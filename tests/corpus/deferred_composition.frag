@@ -1,5 +1,4 @@
 // feature: subpass_input
-// cannot: wgsl subpass_input
 // Deferred shading, composition subpass: the G-buffer is read as input attachments (Vulkan subpasses).
 #version 450
 

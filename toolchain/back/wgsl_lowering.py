@@ -8,6 +8,10 @@ WGSL is accepted by naga and by Tint (Chromium's WebGPU compiler) alike.
 - `gl_SampleMask[0]` / `gl_SampleMaskIn[0]`: SPIR-V declares the sample mask as an array of one int,
   WGSL's `@builtin(sample_mask)` is one u32 (naga: "Global variable [1] 'gl_SampleMask' is invalid").
   The variable becomes a u32; element accesses become the variable, with bitcasts at loads and stores.
+- Subpass inputs (`subpassInput` + `subpassLoad`): WebGPU has no input attachments, but what every
+  other emitter does (SPIRV-Cross's GLSL, MSL and HLSL) reads the same texel: the attachment becomes a
+  `texture_2d` (reflection already lists it among the textures) read with `textureLoad` at the
+  fragment's `@builtin(position)`.
 - `textureSample` in non-uniform control flow: naga accepts it, Tint rejects it. Every module starts
   with `diagnostic(off, derivative_uniformity);` (as sokol-shdc's WGSL does); the derivatives are
   then undefined only where the source's already were.
@@ -40,6 +44,59 @@ def inline_resource_functions(spirv: bytes, env: str) -> bytes:
     if not takes_resources(Module.from_bytes(spirv)):
         return spirv
     return native().spirv_run_passes(spirv, ["--inline-entry-points-exhaustive", "--eliminate-dead-functions"], env)
+
+
+_DIM_2D, _DIM_SUBPASS = 1, 6
+_CAP_INPUT_ATTACHMENT, _DEC_INPUT_ATTACHMENT_INDEX, _BUILTIN_FRAG_COORD = 40, 43, 15
+_OP_IMAGE_FETCH, _OP_IMAGE_READ, _OP_VECTOR_SHUFFLE, _OP_CONVERT_F_TO_S = 95, 98, 79, 110
+_IMAGE_OPERAND_LOD = 0x2
+
+
+def subpass_inputs_as_textures(spirv: bytes) -> bytes:
+    """`spirv` with every subpass input read as a 2D texture at the fragment's position (see above)."""
+    mod = Module.from_bytes(spirv)
+    subpass = {i.operands[0] for i in mod.instructions if i.opcode == Op.TypeImage and i.operands[2] == _DIM_SUBPASS}
+    if not subpass:
+        return spirv
+    for i in mod.instructions:
+        if i.opcode == Op.TypeImage and i.operands[0] in subpass:
+            i.operands[2], i.operands[6] = _DIM_2D, 1  # Dim 2D, sampled
+    mod.instructions = [i for i in mod.instructions if not (
+        (i.opcode == Op.Capability and i.operands[0] == _CAP_INPUT_ATTACHMENT)
+        or (i.opcode == Op.Decorate and i.operands[1] == _DEC_INPUT_ATTACHMENT_INDEX))]
+    loads = {i.operands[1] for i in mod.instructions if i.opcode == Op.Load and i.operands[0] in subpass}
+    floats = next(i.operands[0] for i in mod.instructions if i.opcode == Op.TypeFloat and i.operands[1] == 32)
+    ints = next((i.operands[0] for i in mod.instructions if i.opcode == Op.TypeInt and i.operands[1:] == [32, 1]), None)
+    if ints is None:
+        ints = mod.find_or_add_type(Op.TypeInt, 32, 1)
+    v4f, v2f = mod.find_or_add_type(Op.TypeVector, floats, 4), mod.find_or_add_type(Op.TypeVector, floats, 2)
+    v2i = mod.find_or_add_type(Op.TypeVector, ints, 2)
+    zero = mod.add_constant(ints, 0)
+    decos = mod.decorations()
+    frag_coord = next((v.operands[1] for v in mod.global_variables()
+                       if decos.get(v.operands[1], {}).get(Dec.BuiltIn) == [_BUILTIN_FRAG_COORD]), None)
+    if frag_coord is None:
+        ptr = mod.find_or_add_type(Op.TypePointer, 1, v4f)  # Input
+        frag_coord = mod.new_id()
+        mod.instructions.insert(mod._globals_end(), Instruction(Op.Variable, [ptr, frag_coord, 1]))
+        mod.set_decoration(frag_coord, Dec.BuiltIn, _BUILTIN_FRAG_COORD)
+        for i in mod.instructions:
+            if i.opcode == Op.EntryPoint:
+                i.operands.append(frag_coord)
+    out: list[Instruction] = []
+    for ins in mod.instructions:
+        if ins.opcode == _OP_IMAGE_READ and ins.operands[2] in loads:
+            fc, xy, ixy = mod.new_id(), mod.new_id(), mod.new_id()
+            rest = ins.operands[4:]  # a multisampled attachment's Sample operand stays; else Lod 0
+            operands = rest if rest and rest[0] & 0x40 else [_IMAGE_OPERAND_LOD, zero]
+            out += [Instruction(Op.Load, [v4f, fc, frag_coord]),
+                    Instruction(_OP_VECTOR_SHUFFLE, [v2f, xy, fc, fc, 0, 1]),
+                    Instruction(_OP_CONVERT_F_TO_S, [v2i, ixy, xy]),
+                    Instruction(_OP_IMAGE_FETCH, [ins.operands[0], ins.operands[1], ins.operands[2], ixy, *operands])]
+            continue
+        out.append(ins)
+    mod.instructions = out
+    return mod.to_bytes()
 
 
 _BUILTIN_SAMPLE_MASK = 20

@@ -1,8 +1,8 @@
 """The shader features Prism knows by name: how each is found in a stage's hub SPIR-V and where it is
 in the user's source. A target profile lists what it cannot express (`[cannot]` in targets/*.toml:
 feature key -> why); `refuse()` turns a use of one of those into Prism's own sentence at the user's
-line — "target wgsl cannot express subpass inputs (input attachment 'samplerPosition',
-deferred.frag:5)" — before any library sees the module. docs/features.md is the table of the same
+line — "target wgsl cannot express point coordinates (builtin 'gl_PointCoord', sprite.frag:12)" —
+before any library sees the module. docs/features.md is the table of the same
 keys per target; tests/corpus/ holds one shader per key.
 
     used_features(spirv) -> {key: Finding}      # what a stage uses
