@@ -1,6 +1,7 @@
-// Tint rejects what naga accepts: texture() (an implicit-derivative sample) in control flow that
-// depends on a varying. WGSL requires uniform control flow there; naga does not enforce it, Tint
-// (Chromium's WebGPU) does: "'textureSample' must only be called from uniform control flow".
+// texture() (an implicit-derivative sample) in control flow that depends on a varying. WGSL requires
+// uniform control flow there; naga does not enforce it, Tint (Chromium's WebGPU) does ("'textureSample'
+// must only be called from uniform control flow") unless the module turns the check off: Prism's WGSL
+// starts with `diagnostic(off, derivative_uniformity);` (tests/test_browser.py).
 @module nonuniform_sample
 
 @pipeline nonuniform_sample cull=back front=ccw
