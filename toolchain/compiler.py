@@ -100,6 +100,11 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
     for stage, spv in hub.items():
         st = prog.stages[stage]
         _native_loader.at(prog, stage)
+        if hasattr(mod, "prepare"):  # the emitter's own SPIR-V lowerings first: what they remove is no refusal
+            try:
+                spv = mod.prepare(spv, stage, options)
+            except native().NativeError as exc:
+                raise error(st.file, first_line(st), 1, f"target {t.name} ({stage}): {exc}") from None
         refuse(t, st, spv)  # what the profile says it cannot express: Prism's sentence, before any library
         spv, dropped = drop_writes(t, st, spv)  # what it ignores anyway (gl_PointSize): dropped, with a warning
         bundle.warnings.extend(w for w in dropped if w not in bundle.warnings)

@@ -3,7 +3,6 @@
 // cannot: glsl330 demote_to_helper
 // cannot: glsl450 demote_to_helper
 // cannot: msl demote_to_helper
-// cannot: wgsl demote_to_helper
 // Alpha testing with demote: the invocation stays as a helper so later derivatives stay defined.
 #version 450
 #extension GL_EXT_demote_to_helper_invocation : require

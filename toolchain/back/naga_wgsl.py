@@ -11,7 +11,7 @@ from ..hub.spirv import Module
 from . import EmitRequest, Emitted
 from .._native_loader import native
 from .spirv import _resources
-from .wgsl_lowering import inline_resource_functions, scalar_sample_mask, subpass_inputs_as_textures, with_diagnostics
+from .wgsl_lowering import prepare, with_diagnostics  # noqa: F401 - prepare: the driver's hook
 
 # `enable` extensions that WebGPU implementations (browsers) define.
 _STANDARD_ENABLES = {"f16", "clip_distances", "dual_source_blending", "subgroups", "primitive_index"}
@@ -32,9 +32,6 @@ def emit(req: EmitRequest) -> Emitted:
         clip_space_fixup(mod, flip_y=req.fixup["flip_y"], z=req.fixup["z"])
         data = mod.to_bytes()
     portable = bool(req.target.options.get("portable", True))
-    if req.stage == "fragment":
-        data = subpass_inputs_as_textures(scalar_sample_mask(data))
-    data = inline_resource_functions(data, "vulkan" + (req.options.vulkan_version if req.options else "1.1"))
     code = native().spirv_to_wgsl(data, portable)
     if portable:
         for ext in re.findall(r"^\s*enable\s+([\w, ]+);", code, re.M):

@@ -1,5 +1,6 @@
-"""What the WGSL emitter does to hub SPIR-V before naga, and to naga's WGSL after it, so that portable
-WGSL is accepted by naga and by Tint (Chromium's WebGPU compiler) alike.
+"""What the WGSL emitter does to hub SPIR-V before naga (`prepare`, the emitter hook the driver calls
+before it checks the profile's `[cannot]`), and to naga's WGSL after it, so that portable WGSL is
+accepted by naga and by Tint (Chromium's WebGPU compiler) alike.
 
 - Functions taking a texture or sampler (`float pcf(sampler2DShadow s, ...)`, sokol's
   `sample_shadow_pcf(texture2D t, sampler s, ...)`): naga rejects the split sampler reaching a function
@@ -12,6 +13,10 @@ WGSL is accepted by naga and by Tint (Chromium's WebGPU compiler) alike.
   other emitter does (SPIRV-Cross's GLSL, MSL and HLSL) reads the same texel: the attachment becomes a
   `texture_2d` (reflection already lists it among the textures) read with `textureLoad` at the
   fragment's `@builtin(position)`.
+- `demote` (GL_EXT_demote_to_helper_invocation): WGSL's `discard` is exactly a demote (the invocation
+  becomes a helper, derivatives stay defined), but naga cannot read the SPIR-V extension. A demote that
+  ends its block (`if (...) { demote; }`) becomes OpKill, which naga writes as `discard`;
+  `helperInvocationEXT()` and demotes in the middle of a block stay refused.
 - `textureSample` in non-uniform control flow: naga accepts it, Tint rejects it. Every module starts
   with `diagnostic(off, derivative_uniformity);` (as sokol-shdc's WGSL does); the derivatives are
   then undefined only where the source's already were.
@@ -22,6 +27,15 @@ from .._native_loader import native
 from ..hub.spirv import Dec, Instruction, Module, Op
 
 DIAGNOSTIC = "diagnostic(off, derivative_uniformity);\n"
+
+
+def prepare(spirv: bytes, stage: str, options=None) -> bytes:
+    """The WGSL emitter's `prepare` hook: the SPIR-V lowerings above, before the driver checks what the
+    profile cannot express (so what they remove is no refusal) and before naga."""
+    if stage == "fragment":
+        spirv = demote_as_discard(subpass_inputs_as_textures(scalar_sample_mask(spirv)))
+    env = "vulkan" + (getattr(options, "vulkan_version", None) or "1.1")
+    return inline_resource_functions(spirv, env)
 _OPAQUE = (Op.TypeImage, Op.TypeSampler, Op.TypeSampledImage)
 
 
@@ -96,6 +110,28 @@ def subpass_inputs_as_textures(spirv: bytes) -> bytes:
             continue
         out.append(ins)
     mod.instructions = out
+    return mod.to_bytes()
+
+
+_OP_EXTENSION, _OP_KILL, _OP_BRANCH, _OP_DEMOTE, _OP_IS_HELPER = 10, 252, 249, 5380, 5381
+_CAP_DEMOTE = 5379
+_DEMOTE_EXTENSION = "SPV_EXT_demote_to_helper_invocation"
+
+
+def demote_as_discard(spirv: bytes) -> bytes:
+    """`spirv` with each block-ending demote turned into OpKill (WGSL `discard`), when every demote is
+    one and nothing asks whether it is a helper; else unchanged (the profile's [cannot] applies)."""
+    mod = Module.from_bytes(spirv)
+    ins = mod.instructions
+    demotes = [k for k, i in enumerate(ins) if i.opcode == _OP_DEMOTE]
+    if not demotes or any(i.opcode == _OP_IS_HELPER for i in ins) \
+            or any(k + 1 >= len(ins) or ins[k + 1].opcode != _OP_BRANCH for k in demotes):
+        return spirv
+    for k in reversed(demotes):
+        ins[k:k + 2] = [Instruction(_OP_KILL, [])]
+    mod.instructions = [i for i in ins if not (
+        (i.opcode == Op.Capability and i.operands[0] == _CAP_DEMOTE)
+        or (i.opcode == _OP_EXTENSION and i.string_at(0)[0] == _DEMOTE_EXTENSION))]
     return mod.to_bytes()
 
 

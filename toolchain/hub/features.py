@@ -68,6 +68,8 @@ FEATURES: dict[str, Feature] = {f.key: f for f in (
             source=r"\bgl_(?:Primitive)?ShadingRateEXT\b"),
     Feature("demote_to_helper", "demote to helper invocation", "statement", capabilities=(5379,),
             opcodes=(_OP_DEMOTE,), source=r"\bdemote\b"),
+    Feature("helper_invocation", "helper invocation queries", "call", opcodes=(5381,),
+            source=r"\bhelperInvocationEXT\b"),
     Feature("descriptor_indexing", "runtime descriptor arrays", "resource array",
             capabilities=(5302, 5301), source=r"\bnonuniformEXT\b|\[\s*\]\s*;"),
     Feature("multiview", "multiview", "builtin", capabilities=(4439,), builtins=(4440,), source=r"\bgl_ViewIndex\b"),
