@@ -90,7 +90,9 @@ def read_header(path: Path) -> Header:
 
 
 def compile_file(path: Path, targets: list[str]) -> dict[str, Result]:
-    """`prism compile` in-process, one target at a time (so each target's failure is its own)."""
+    """`prism compile` in-process, one target at a time (so each target's failure is its own). Without
+    the clang check of MSL outputs (`--no-msl-check`): Prism's Metal-stdlib shim lacks parts of Metal
+    the corpus uses (texture3d, gather, atomics, ...), which is no fault of the emitted MSL."""
     from toolchain.compiler import compile_source
     from toolchain.errors import PrismError
     from toolchain.options import CompileOptions

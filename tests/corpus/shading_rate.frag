@@ -4,6 +4,7 @@
 // cannot: glsl450 shading_rate
 // cannot: hlsl5 shading_rate
 // cannot: hlsl6 shading_rate
+// cannot: msl shading_rate
 // cannot: wgsl shading_rate
 // Variable-rate shading: the fragment shader reads the rate it runs at (VK_KHR_fragment_shading_rate).
 #version 450
