@@ -84,3 +84,26 @@ def test_declared_builtins_are_not_uses(tmp_path):
     assert prism("compile", CORPUS / "clip_distance.vert", "--targets", "spirv", "-o", out).returncode == 0
     found = used_features((out / "clip_distance" / "vertex.spirv.spv").read_bytes())
     assert set(found) == {"clip_distance"} and found["clip_distance"].ident == "gl_ClipDistance"
+
+
+def test_dual_source_blending_is_one_colour_target(tmp_path):
+    """Two outputs at location 0 (index 0 and 1): reflection marks the second `blend_src: 1`, the
+    descriptors have one colour target, WGSL writes `@blend_src`, GLSL 330 keeps the index qualifier."""
+    import json
+
+    (tmp_path / "dual.glsl").write_text(
+        "@module dual\n@vs vs\nin vec2 position;\nvoid main() { gl_Position = vec4(position, 0.0, 1.0); }\n@end\n"
+        "@fs fs\nlayout(location = 0, index = 0) out vec4 color;\nlayout(location = 0, index = 1) out vec4 coverage;\n"
+        "void main() { color = vec4(1.0); coverage = vec4(0.5); }\n@end\n@program dual vs fs\n")
+    r = prism("compile", "dual.glsl", "--targets", "spirv,glsl330,wgsl", "-o", "out", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "out"
+    outputs = json.loads((out / "reflection.json").read_text())["programs"]["dual"]["fragment_outputs"]
+    assert [(o["name"], o["location"], o.get("blend_src", 0)) for o in outputs] == [("color", 0, 0), ("coverage", 0, 1)]
+    assert len(json.loads((out / "dual" / "pipeline.webgpu.json").read_text())["fragment"]["targets"]) == 1
+    wgsl = (out / "dual" / "fragment.wgsl.wgsl").read_text()
+    assert "enable dual_source_blending;" in wgsl and "@blend_src(1)" in wgsl
+    assert "layout(location = 0, index = 1) out vec4 coverage;" in (out / "dual" / "fragment.glsl330.glsl").read_text()
+    r = prism("compile", "dual.glsl", "--targets", "essl300", "-o", "out2", cwd=tmp_path)
+    assert r.returncode == 1 and "dual.glsl:8:22: error: target essl300 cannot express dual-source blending " \
+                                  "(output 'coverage', dual.glsl:8)" in r.stderr, r.stderr

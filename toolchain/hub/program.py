@@ -24,7 +24,8 @@ def reflect_program(unit: SourceUnit, prog: ProgramSource, hub: dict[str, bytes]
         out["varyings"] = [{k: v[k] for k in ("name", "location", "type", "interpolation")}
                            for v in stages["vertex"]["outputs"]]
     if "fragment" in stages:
-        out["fragment_outputs"] = [{k: v[k] for k in ("name", "location", "type", "base_type", "components")}
+        out["fragment_outputs"] = [{**{k: v[k] for k in ("name", "location", "type", "base_type", "components")},
+                                    **({"blend_src": v["blend_src"]} if "blend_src" in v else {})}
                                    for v in stages["fragment"]["outputs"]]
     merged: dict[tuple[str, str], dict] = {}
     for stage, r in stages.items():

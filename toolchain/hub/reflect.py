@@ -156,8 +156,10 @@ def _interface(mod: Module, ti: TypeInfo, storage: int) -> list[dict]:
                  "interpolation": "flat" if Dec.Flat in d else "noperspective" if Dec.NoPerspective in d else "smooth"}
         if dims:
             entry["array"] = dims
+        if d.get(32, [0])[0]:  # Index: the second source of dual-source blending, same location
+            entry["blend_src"] = d[32][0]
         out.append(entry)
-    return sorted(out, key=lambda e: e["location"])
+    return sorted(out, key=lambda e: (e["location"], e.get("blend_src", 0)))
 
 
 def reflect_stage(mod: Module) -> dict:

@@ -193,7 +193,9 @@ def parse_state(program: str, lines, reflection: dict, *, program_file: str = ""
     st = PipelineState(program=program)
     declared = {v["name"]: v for v in reflection.get("vertex_inputs", [])}
     inputs = {n: v for n, v in declared.items() if read_inputs is None or n in read_inputs}
-    outputs = sorted(reflection.get("fragment_outputs", []), key=lambda o: o["location"])
+    # one colour target per location: a dual-source blending output (`blend_src` 1) shares its location
+    outputs = sorted((o for o in reflection.get("fragment_outputs", []) if not o.get("blend_src")),
+                     key=lambda o: o["location"])
     depth_write: _Line | None = None
     color_formats: dict[int, tuple[str, _Line]] = {}
     blend_preset: str | None = None
