@@ -43,7 +43,8 @@ def emit(req: EmitRequest) -> Emitted:
                 if "vertex" in sb.get("stages", []) and not sb.get("readonly", False):
                     raise NotPortable(f"not expressible in portable WGSL: storage buffer '{sb['name']}' is "
                                       "read_write in the vertex stage (WebGPU allows only read-only there)", sb["name"])
-    return Emitted(code=with_diagnostics(_align_struct_members(code, req.program)), entry=req.program["stages"][req.stage]["entry"])
+    code = with_diagnostics(_align_struct_members(code, req.program))
+    return Emitted(code=code, entry=req.program["stages"][req.stage]["entry"])
 
 
 def _align_struct_members(code: str, program: dict) -> str:

@@ -19,8 +19,7 @@ from .lines import first_line
 from .spirv import Dec, Module, Op
 
 # SPIR-V enumerants (unified spec numbering) the table below uses.
-_OP_EXTENSION, _OP_EXT_INST_IMPORT, _OP_EXT_INST = 10, 11, 12
-_OP_TYPE_FLOAT, _OP_TYPE_INT = 22, 21
+_OP_EXTENSION, _OP_EXT_INST_IMPORT = 10, 11
 _OP_DEMOTE = 5380
 _BUILTIN_NAMES = {1: "gl_PointSize", 3: "gl_ClipDistance", 4: "gl_CullDistance", 7: "gl_PrimitiveID",
                   15: "gl_FragCoord", 16: "gl_PointCoord", 18: "gl_SampleID", 19: "gl_SamplePosition",
@@ -46,6 +45,7 @@ class Feature:
     decorations: tuple[int, ...] = ()     # on a global variable
     execution_modes: tuple[int, ...] = ()
     opcodes: tuple[int, ...] = ()
+    multisampled_texture: bool = False    # a sampled (not storage) multisampled image variable
     source: str = ""
 
 
@@ -88,7 +88,7 @@ FEATURES: dict[str, Feature] = {f.key: f for f in (
     Feature("early_fragment_tests", "forced early fragment tests", "layout", execution_modes=(_EXEC_EARLY_FRAGMENT_TESTS,),
             source=r"\bearly_fragment_tests\b"),
     Feature("texture_gather", "texture gathers", "call", opcodes=(96, 97), source=r"\btextureGather\w*\b"),
-    Feature("texture_multisample", "multisampled textures", "texture", source=r"\b\w*sampler2DMS\w*\b|\btexture2DMS\w*\b"),
+    Feature("texture_multisample", "multisampled textures", "texture", multisampled_texture=True, source=r"\b\w*sampler2DMS\w*\b|\btexture2DMS\w*\b"),
 )}
 
 
@@ -138,15 +138,13 @@ def used_features(spirv: bytes | Module) -> dict[str, Finding]:
                 if dim in f.image_dims:
                     ident = next((names.get(v, "") for v in variables.get(type_id, ())), "")
                     break
-        if ident is None and f.key == "texture_multisample" and multisampled:
+        if ident is None and f.multisampled_texture and multisampled:
             ident = multisampled
         if ident is None and any(d in decorated for d in f.decorations):
             ident = next(decorated[d] for d in f.decorations if d in decorated)
         if ident is None and (caps & set(f.capabilities) or exts & set(f.extensions)
                               or modes & set(f.execution_modes) or ops & set(f.opcodes)):
             ident = ""
-        if f.builtins and not f.capabilities and ident == "":
-            ident = None  # a builtin feature counts only where the builtin is used
         if ident is not None:
             out[f.key] = Finding(f.key, ident)
     return out
