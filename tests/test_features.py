@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shutil
+import subprocess
 from pathlib import Path
 
 from toolchain.hub.features import used_features
@@ -107,3 +108,19 @@ def test_dual_source_blending_is_one_colour_target(tmp_path):
     r = prism("compile", "dual.glsl", "--targets", "essl300", "-o", "out2", cwd=tmp_path)
     assert r.returncode == 1 and "dual.glsl:8:22: error: target essl300 cannot express dual-source blending " \
                                   "(output 'coverage', dual.glsl:8)" in r.stderr, r.stderr
+
+
+def test_wgsl_source_sample_mask_reaches_spirv(tmp_path):
+    """naga writes WGSL's u32 sample mask as a scalar SPIR-V builtin, which Vulkan (spirv-val) refuses:
+    the hub makes it the array of one Vulkan wants (was "internal error: spirv-val rejected ...")."""
+    (tmp_path / "m.wgsl").write_text(
+        "@vertex\nfn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {\n"
+        "    return vec4<f32>(f32(i), 0.0, 0.0, 1.0);\n}\n\n@fragment\n"
+        "fn fs(@builtin(sample_mask) m: u32) -> @location(0) vec4<f32> {\n"
+        "    return vec4<f32>(f32(m & 1u), 0.0, 0.0, 1.0);\n}\n")
+    r = prism("compile", "m.wgsl", "--targets", "spirv,wgsl,msl,glsl450", "-o", "out", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    spv = tmp_path / "out" / "m" / "fragment.spirv.spv"
+    assert subprocess.run(["spirv-val", "--target-env", "vulkan1.1", str(spv)], capture_output=True).returncode == 0
+    assert "@builtin(sample_mask)" in (tmp_path / "out" / "m" / "fragment.wgsl.wgsl").read_text()
+    assert "gl_SampleMaskIn[0u]" in (tmp_path / "out" / "m" / "fragment.glsl450.glsl").read_text()

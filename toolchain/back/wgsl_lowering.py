@@ -24,6 +24,7 @@ accepted by naga and by Tint (Chromium's WebGPU compiler) alike.
 from __future__ import annotations
 
 from .._native_loader import native
+from ..hub.sample_mask import scalar_sample_mask
 from ..hub.spirv import Dec, Instruction, Module, Op
 
 DIAGNOSTIC = "diagnostic(off, derivative_uniformity);\n"
@@ -132,64 +133,6 @@ def demote_as_discard(spirv: bytes) -> bytes:
     mod.instructions = [i for i in ins if not (
         (i.opcode == Op.Capability and i.operands[0] == _CAP_DEMOTE)
         or (i.opcode == _OP_EXTENSION and i.string_at(0)[0] == _DEMOTE_EXTENSION))]
-    return mod.to_bytes()
-
-
-_BUILTIN_SAMPLE_MASK = 20
-_OP_BITCAST = 124
-
-
-def scalar_sample_mask(spirv: bytes) -> bytes:
-    """`spirv` with every array-of-one sample-mask builtin turned into a scalar u32 (see above)."""
-    mod = Module.from_bytes(spirv)
-    decos = mod.decorations()
-    masks = [v for v in mod.global_variables()
-             if decos.get(v.operands[1], {}).get(Dec.BuiltIn) == [_BUILTIN_SAMPLE_MASK]]
-    types = mod.types()
-    masks = [v for v in masks if types[types[v.operands[0]].operands[2]].opcode == Op.TypeArray]
-    if not masks:
-        return spirv
-    uint = next((i.operands[0] for i in mod.instructions if i.opcode == Op.TypeInt and i.operands[1:] == [32, 0]), None)
-    first_var = mod.instructions.index(masks[0])
-    if uint is None:
-        uint = mod.new_id()
-        mod.instructions.insert(first_var, Instruction(Op.TypeInt, [uint, 32, 0]))
-    elem_of: dict[int, int] = {}  # mask variable -> its array's element type
-    for v in masks:
-        storage = types[v.operands[0]].operands[1]
-        elem_of[v.operands[1]] = types[types[v.operands[0]].operands[2]].operands[1]
-        ptr = next((i.operands[0] for i in mod.instructions[:mod.instructions.index(v)]
-                    if i.opcode == Op.TypePointer and i.operands[1:] == [storage, uint]), None)
-        if ptr is None:
-            ptr = mod.new_id()
-            mod.instructions.insert(mod.instructions.index(v), Instruction(Op.TypePointer, [ptr, storage, uint]))
-        v.operands[0] = ptr
-    chain_of: dict[int, int] = {}  # access chain result -> mask variable
-    out: list[Instruction] = []
-    for ins in mod.instructions:
-        if ins.opcode in (Op.AccessChain, Op.InBoundsAccessChain) and ins.operands[2] in elem_of:
-            chain_of[ins.operands[1]] = ins.operands[2]
-            continue
-        if ins.opcode == Op.Load and ins.operands[2] in chain_of:
-            var = chain_of[ins.operands[2]]
-            if elem_of[var] == uint:
-                out.append(Instruction(Op.Load, [uint, ins.operands[1], var, *ins.operands[3:]]))
-            else:
-                tmp = mod.new_id()
-                out += [Instruction(Op.Load, [uint, tmp, var, *ins.operands[3:]]),
-                        Instruction(_OP_BITCAST, [ins.operands[0], ins.operands[1], tmp])]
-            continue
-        if ins.opcode == Op.Store and ins.operands[0] in chain_of:
-            var = chain_of[ins.operands[0]]
-            if elem_of[var] == uint:
-                out.append(Instruction(Op.Store, [var, *ins.operands[1:]]))
-            else:
-                tmp = mod.new_id()
-                out += [Instruction(_OP_BITCAST, [uint, tmp, ins.operands[1]]),
-                        Instruction(Op.Store, [var, tmp, *ins.operands[2:]])]
-            continue
-        out.append(ins)
-    mod.instructions = out
     return mod.to_bytes()
 
 

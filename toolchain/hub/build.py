@@ -16,6 +16,7 @@ from .optimize import optimize
 from .passes import Resource, classify_resources, remap_bindings, strip_unused_inputs
 from .lines import declaration_line, first_line
 from .program import reflect_program
+from .sample_mask import array_sample_mask
 from .spaces import SAMPLER_BINDING_BASE, SPACE, SPACE_LIMIT
 from .spirv import Module, Op
 
@@ -62,7 +63,7 @@ def _wgsl_hub(unit: SourceUnit, prog: ProgramSource, options: CompileOptions) ->
     out = {}
     for stage, st in prog.stages.items():
         try:
-            out[stage] = native().wgsl_to_spirv(unit.wgsl, stage, st.name, options.spirv_version)
+            out[stage] = array_sample_mask(native().wgsl_to_spirv(unit.wgsl, stage, st.name, options.spirv_version))
         except native().NativeError as exc:
             m = re.match(r"(\d+):(\d+): (.*)", str(exc), re.S)
             line, col, msg = (int(m.group(1)), int(m.group(2)), m.group(3)) if m else (1, 1, str(exc))
