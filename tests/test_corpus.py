@@ -17,7 +17,6 @@ differs (review them after adding a target or a `[cannot]` entry).
 """
 from __future__ import annotations
 
-import os
 import re
 import shutil
 import subprocess

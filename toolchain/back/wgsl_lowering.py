@@ -8,7 +8,8 @@ accepted by naga and by Tint (Chromium's WebGPU compiler) alike.
   the entry point (SPIRV-Tools' exhaustive inliner) leaves only the globals, which WGSL passes well.
 - `gl_SampleMask[0]` / `gl_SampleMaskIn[0]`: SPIR-V declares the sample mask as an array of one int,
   WGSL's `@builtin(sample_mask)` is one u32 (naga: "Global variable [1] 'gl_SampleMask' is invalid").
-  The variable becomes a u32; element accesses become the variable, with bitcasts at loads and stores.
+  The variable becomes a u32; element accesses become the variable, with bitcasts at loads and stores
+  (`toolchain/hub/sample_mask.py`, which also does the inverse for WGSL sources in the hub).
 - Subpass inputs (`subpassInput` + `subpassLoad`): WebGPU has no input attachments, but what every
   other emitter does (SPIRV-Cross's GLSL, MSL and HLSL) reads the same texel: the attachment becomes a
   `texture_2d` (reflection already lists it among the textures) read with `textureLoad` at the
@@ -37,6 +38,8 @@ def prepare(spirv: bytes, stage: str, options=None) -> bytes:
         spirv = demote_as_discard(subpass_inputs_as_textures(scalar_sample_mask(spirv)))
     env = "vulkan" + (getattr(options, "vulkan_version", None) or "1.1")
     return inline_resource_functions(spirv, env)
+
+
 _OPAQUE = (Op.TypeImage, Op.TypeSampler, Op.TypeSampledImage)
 
 
