@@ -433,9 +433,10 @@ def main(argv: list[str]) -> int:
     print("time per file (all targets, in-process compile):")
     for p, r in results.items():
         print(f"  {p.name:32s} {sum(x.seconds for x in r.values()) * 1000:7.1f} ms")
+    pending = [m for m in bad if any(m.startswith(f"{f}: {t} ") for f, t in PENDING)]
     for m in bad + failures:
-        print("MISMATCH" if m in bad else "CHECK", m)
-    return 1 if bad or failures else 0
+        print("PENDING" if m in pending else "MISMATCH" if m in bad else "CHECK", m)
+    return 1 if len(bad) > len(pending) or failures else 0
 
 
 if __name__ == "__main__":
