@@ -23,6 +23,7 @@ from .front import load_source
 from .front.model import ProgramSource, SourceUnit
 from .front.reading import STDIN, provide
 from .hub.build import build_hub
+from .hub.features import drop_writes, refuse
 from .hub.lines import declaration_line, first_line
 from .options import CompileOptions
 from .pipeline import attach_descriptors
@@ -58,6 +59,7 @@ def compile_source(paths: str | list[str], options: CompileOptions | None = None
                     targets=[t.name for t in targets],
                     dependencies=[d for d in unit.dependencies if os.path.basename(d) != STDIN],
                     versions=tool_versions(), unit=unit)
+    bundle.warnings.extend(w for p in programs.values() for w in p.warnings)
     attach_descriptors(bundle)
     return bundle
 
@@ -112,6 +114,14 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
     for stage, spv in hub.items():
         st = prog.stages[stage]
         _native_loader.at(prog, stage)
+        if hasattr(mod, "prepare"):  # the emitter's own SPIR-V lowerings first: what they remove is no refusal
+            try:
+                spv = mod.prepare(spv, stage, options)
+            except native().NativeError as exc:
+                raise error(st.file, first_line(st), 1, f"target {t.name} ({stage}): {exc}") from None
+        refuse(t, st, spv)  # what the profile says it cannot express: Prism's sentence, before any library
+        spv, dropped = drop_writes(t, st, spv)  # what it ignores anyway (gl_PointSize): dropped, with a warning
+        bundle.warnings.extend(w for w in dropped if w not in bundle.warnings)
         req = EmitRequest(target=t, stage=stage, spirv=spv, program=reflection, fixup=fixup,
                           stage_options=st.options, options=options)
         try:

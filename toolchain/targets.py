@@ -40,6 +40,8 @@ class Target:
         """The output file of one stage: `PROGRAM.STAGE[.TAG].EXT` (`cube.vert.spv`, `cube.frag.glsl330.glsl`)."""
         tag = f".{self.file_tag}" if self.file_tag else ""
         return f"{program}.{STAGE_ABBREVIATIONS.get(stage, stage)}{tag}.{self.extension}"
+    cannot: dict = field(default_factory=dict)  # feature key (toolchain.hub.features) -> why, `[cannot]`
+    drop: dict = field(default_factory=dict)    # feature key -> why its writes are dropped, `[drop]`
 
     @property
     def define(self) -> str:
@@ -67,6 +69,7 @@ def _load(directory: str) -> dict[str, Target]:
             options=dict(data.get("options", {})), thresholds=dict(data.get("thresholds", {})),
             sokol_define=data.get("sokol_define", ""), target_env=tuple(data.get("target_env", ())),
             file_tag=str(data.get("file_tag", "" if data["name"] == data["extension"] else data["name"])),
+            cannot=dict(data.get("cannot", {})), drop=dict(data.get("drop", {})),
         )
         out[t.name] = t
     names: dict[tuple[str, str], str] = {}
