@@ -199,10 +199,10 @@ def test_every_option_of_every_subcommand_has_help():
 # ---- --errfmt json -----------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("daemon", [False, True])
-def test_errfmt_json_is_one_document_with_and_without_the_server(tmp_path, daemon):
+def test_errfmt_json_is_one_document_with_and_without_the_server(tmp_path, daemon, monkeypatch):
     (tmp_path / "bad.frag").write_text(FRAG)
     (tmp_path / "a.frag").write_text(GOOD_FRAG)
-    env, run = {}, None
+    env, run, no = {}, None, ([] if daemon else ["--no-daemon"])
     if daemon:
         run = Path(tempfile.mkdtemp(prefix="prc", dir="/tmp"))  # short: AF_UNIX socket paths are limited
         env = {"PRISM_NO_DAEMON": "0", "XDG_RUNTIME_DIR": str(run), "PRISM_DAEMON_IDLE": "20"}
@@ -213,27 +213,34 @@ def test_errfmt_json_is_one_document_with_and_without_the_server(tmp_path, daemo
             time.sleep(0.1)
         assert list(run.glob("prism-*/compile-*.sock")), "no compile server was started"
         time.sleep(0.5)
+        from toolchain import daemon as server
+
+        monkeypatch.setenv("XDG_RUNTIME_DIR", str(run))  # the server itself answers these diagnostics
+        answer = server.request_compile({"sources": ["bad.frag"], "out": "out", "options": {}, "depfile": None,
+                                         "codegen": None, "cwd": str(tmp_path)})
+        assert answer == {"status": "error", "diagnostics": [{"file": "bad.frag", "line": 4, "col": 18, "message":
+                          "'nope': undeclared identifier", "severity": "error"}]}
     outs = {}
     for colour in ("never", "always"):
-        r = _here(tmp_path, "compile", "bad.frag", "-o", "out", "--errfmt", "json", "--color", colour, env=env)
+        r = _here(tmp_path, "compile", "bad.frag", "-o", "out", "--errfmt", "json", "--color", colour, *no, env=env)
         assert r.returncode == 1
         doc = json.loads(r.stderr)  # the whole stream: nothing but one JSON document
         assert doc == {"diagnostics": [{"file": "bad.frag", "line": 4, "col": 18,
                                         "message": "'nope': undeclared identifier", "severity": "error"}]}
         outs[colour] = r.stderr
-    r = _here(tmp_path, "compile", "a.frag", "-o", "good", "--errfmt", "json", env=env)
+    r = _here(tmp_path, "compile", "a.frag", "-o", "good", "--errfmt", "json", *no, env=env)
     assert r.returncode == 0 and r.stdout == ""
     doc = json.loads(r.stderr)
     assert doc["diagnostics"] == [] and doc["summary"].startswith("prism: a.frag: 1 program(s)")
     # The same diagnostics and outputs as text, with and without the server: a directory, one file, stdin.
-    r = _here(tmp_path, "compile", "bad.frag", "-o", "out", env=env)
+    r = _here(tmp_path, "compile", "bad.frag", "-o", "out", *no, env=env)
     assert r.stderr == "bad.frag:4:18: error: 'nope': undeclared identifier\n"
-    r = _here(tmp_path, "compile", "a.frag", "-o", "one.spv", "-MD", env=env)
+    r = _here(tmp_path, "compile", "a.frag", "-o", "one.spv", "-MD", *no, env=env)
     assert (r.returncode, r.stderr) == (0, "prism: a.frag: fragment stage (spirv, entry point main) -> one.spv\n")
     assert (tmp_path / "one.spv").read_bytes()[:4] == b"\x03\x02\x23\x07" and (tmp_path / "one.spv.d").is_file()
-    r = _stdin(tmp_path, FRAG, "-S", "frag", "-o", "x.wgsl", env=env)
+    r = _stdin(tmp_path, FRAG, "-S", "frag", "-o", "x.wgsl", *no, env=env)
     assert (r.returncode, r.stderr) == (1, "<stdin>:4:18: error: 'nope': undeclared identifier\n")
-    r = _stdin(tmp_path, GOOD_FRAG, "-S", "frag", "-o", "x.wgsl", env=env)
+    r = _stdin(tmp_path, GOOD_FRAG, "-S", "frag", "-o", "x.wgsl", *no, env=env)
     assert r.returncode == 0 and "@fragment" in (tmp_path / "x.wgsl").read_text()
 
 
