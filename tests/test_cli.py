@@ -157,6 +157,8 @@ def test_did_you_mean_for_targets_target_envs_and_keys(tmp_path):
     r = _here(tmp_path, "build")
     assert r.returncode == 1
     assert "[tool.prism]: unknown key 'targest' (did you mean `targets`?)" in r.stderr, r.stderr
+    r = _here(tmp_path, "build", "--errfmt", "json")  # prism build: one JSON document on stderr too
+    assert r.returncode == 1 and "did you mean `targets`?" in json.loads(r.stderr)["diagnostics"][0]["message"]
     from toolchain.errors import PrismError
     from toolchain.render.scene import load_scene
 
