@@ -27,7 +27,7 @@ from .model import (
     empty_options,
 )
 from . import limits
-from .reading import clip, read_utf8, split_lines
+from .reading import STDIN, clip, read_utf8, split_lines
 
 # --------------------------------------------------------------------------------------------
 # tags
@@ -468,7 +468,7 @@ def load_annotated(path, *, include_dirs=(), defines=None, allow_include_outside
             raise error(pl.file, pl.line, pcol, f"@pipeline names unknown program '{pl.program}'")
         p.pipeline.append(pl)
 
-    module = parser.module or os.path.splitext(os.path.basename(display))[0]
+    module = parser.module or ("stdin" if display == STDIN else os.path.splitext(os.path.basename(display))[0])
     return SourceUnit(
         path=display,
         kind="annotated",
