@@ -83,6 +83,8 @@ def native() -> Any:
     try:
         from . import _native
     except ImportError as exc:  # pragma: no cover - exercised only on a broken install
-        raise RuntimeError("Prism's native core is not built: run `ci/bootstrap` "
-                           "(or `maturin develop --release` in the repository)") from exc
+        from .errors import Diagnostic, SetupError
+
+        raise SetupError(Diagnostic("", 0, 0, "Prism's native core is not built: run `ci/bootstrap` "
+                                              "(or `maturin develop --release` in the repository)")) from exc
     return _Tracked(_native)

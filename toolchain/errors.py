@@ -95,6 +95,17 @@ class PrismError(Exception):
         return (PrismError, (self.diagnostics,))
 
 
+class SetupError(PrismError, RuntimeError):
+    """Prism cannot run here (its native core is not built): the user's to fix, exit 1 — also a
+    RuntimeError, which is what callers that can do without the core catch."""
+
+    def __str__(self) -> str:
+        return "; ".join(d.message for d in self.diagnostics)
+
+    def __reduce__(self):
+        return (SetupError, (self.diagnostics,))
+
+
 class InternalError(PrismError):
     """A bug in Prism itself (an unexpected exception, possibly in a worker): the CLI exits 2, not 1."""
 
