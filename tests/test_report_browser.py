@@ -170,6 +170,7 @@ def test_headline_is_not_ok_when_a_shader_was_never_drawn(tmp_path):
     r = prism("matrix", "lonely.glsl", "-o", "rep", "--renderers", "lavapipe", "--targets", "spirv",
               "--no-expectations", cwd=tmp_path)
     assert r.returncode == 0, r.stdout + r.stderr
+    assert "prism matrix: warning: lonely.glsl was never drawn (no scene)" in r.stdout
     md = (tmp_path / "rep" / "summary.md").read_text()
     assert md.startswith("## Prism compatibility matrix — **NOT ALL DRAWN**"), md
     assert "1 of 1 shaders never drawn: lonely.glsl (no scene)" in md

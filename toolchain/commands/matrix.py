@@ -111,6 +111,10 @@ def run(args: argparse.Namespace) -> int:
               f"{t['timeout']} timeout, {t['expected-fail']} expected-fail, {t['unsupported']} unsupported; "
               f"{t['unexpected_fail']} unexpected fail, {t['unexpected_pass']} unexpected pass "
               f"({report.get('wall_ms', 0) / 1000:.1f} s) -> {Path(args.output) / 'index.html'}")
+    from ..matrix.summary import never_drawn
+
+    for shader, why in never_drawn(cells).items():
+        progress.line(f"prism matrix: warning: {shader} was never drawn ({why})")
     if args.update_expectations:
         entries = exp_mod.rewrite(exp_path, cells, expectations)
         print(f"prism matrix: wrote {exp_path} ({len(entries)} entries)", file=sys.stderr)
