@@ -79,8 +79,9 @@ KNOWN_BROKEN: dict[str, str] = {
 # Commands run elsewhere than the temporary directory's top: README command -> (subdirectory, why)
 CWD: dict[str, tuple[str, str]] = {
     "prism validate --mutate shaders/": (
-        "one", "a directory whose shaders/ holds the cube only: 13 shaders' mutants are minutes even on lavapipe "
-               "alone (tests/test_mutate.py tests the mutation itself)"),
+        "two", "a directory whose shaders/ holds the cube and depth_overlap only, which together prove every "
+               "render-affecting field (its exit status asks for that): all 13 shaders' mutants are minutes even "
+               "on lavapipe alone (tests/test_mutate.py tests the mutation itself)"),
     "prism build": ("game", "prism build builds the pyproject.toml of the directory it runs in"),
     "prism build --clean": ("game", "prism build builds the pyproject.toml of the directory it runs in"),
 }
@@ -148,11 +149,12 @@ def _user_files(work: Path) -> None:
     cases include `../cube.glsl` (in the checkout, its .git makes the checkout the project)."""
     (work / "pyproject.toml").write_text('[project]\nname = "readme-commands"\nversion = "0"\n')
     shutil.copytree(SHADERS, work / "shaders")
-    one = work / "one" / "shaders"
-    one.mkdir(parents=True)
-    for f in ("cube.glsl", "cube.scene.toml"):
-        shutil.copy(SHADERS / f, one)
-    shutil.copytree(SHADERS / "golden" / "cube", one / "golden" / "cube")
+    two = work / "two" / "shaders"
+    two.mkdir(parents=True)
+    for name in ("cube", "depth_overlap"):
+        shutil.copy(SHADERS / f"{name}.glsl", two)
+        shutil.copy(SHADERS / f"{name}.scene.toml", two)
+        shutil.copytree(SHADERS / "golden" / name, two / "golden" / name)
     (work / "ci").mkdir()
     shutil.copy(ROOT / "ci" / "expectations.toml", work / "ci" / "expectations.toml")
     (work / "scene.vert").write_text(
