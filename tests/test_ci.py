@@ -59,7 +59,7 @@ def test_actionlint_rejects_a_broken_workflow(tmp_path, old, new, message):
     assert r.returncode == 1 and message in r.stdout, r.stdout + r.stderr
 
 
-CI_SCRIPTS = ("ci/bootstrap", "ci/native-cache", "ci/test", ".ci/run")
+CI_SCRIPTS = ("ci/bootstrap", "ci/native-cache", "ci/ready", "ci/test", ".ci/run", "prism")
 
 
 def test_ci_scripts_pass_shellcheck():

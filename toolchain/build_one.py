@@ -60,7 +60,7 @@ def depfile_text(target: str, dependencies) -> str:
     return " \\\n".join(lines) + "\n"
 
 
-def write_depfile(path: str, out_dir: str, bundle) -> None:
+def write_depfile(path: str, out_dir: str, dependencies) -> None:
     """Make-format depfile: OUT/manifest.json (the target, spelled as `out_dir` was given, which is
     how a build.ninja / CMake OUTPUT names it) depends on the source and everything it includes.
     Dependencies are absolute paths (Ninja, Make and CMake's DEPFILE all accept them whatever the
@@ -68,8 +68,7 @@ def write_depfile(path: str, out_dir: str, bundle) -> None:
     from .atomic import write_file_atomic
 
     target = os.path.join(out_dir, "manifest.json")
-    deps = [os.path.abspath(d) for d in bundle.dependencies]
-    write_file_atomic(path, depfile_text(target, deps))
+    write_file_atomic(path, depfile_text(target, [os.path.abspath(d) for d in dependencies]))
 
 
 def output_files(bundle, codegen=None) -> dict[str, bytes]:
@@ -117,25 +116,28 @@ def check_outputs(out_dir: str, depfile: str | None) -> None:
 
 
 def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | None = None,
-                   isolate: bool = False, codegen=None) -> str:
+                   isolate: bool = False, codegen=None, cache_key: str | None = None) -> str:
     """Compile and write atomically; returns a one-line summary. `codegen`: kinds of uniform-struct
-    code to add ("python" -> OUT/MODULE_uniforms.py, "c" -> OUT/MODULE_uniforms.h)."""
+    code to add ("python" -> OUT/MODULE_uniforms.py, "c" -> OUT/MODULE_uniforms.h). `cache_key`: the
+    compile cache's input key (`toolchain.build.compile_cache`): the outputs are stored under it."""
+    from .build.compile_cache import summary_line
+
     check_outputs(out_dir, depfile)
     bundle = compile_bundle(sources, options, isolate=isolate)
     if getattr(options, "msl_check", False):
         from .back.msl.check import check_bundle
         check_bundle(bundle)
-    files = codegen_files(bundle, codegen) if codegen else None
+    files = output_files(bundle, codegen)
     try:
-        if files:
-            write_files(out_dir, {**bundle.files(), **files})
-        else:
-            bundle.write(out_dir)
+        write_files(out_dir, files)
         if depfile:
-            write_depfile(depfile, out_dir, bundle)
+            write_depfile(depfile, out_dir, bundle.dependencies)
     except OSError as exc:
         raise PrismError(Diagnostic(str(out_dir), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
+    if cache_key:
+        from .build import compile_cache
+
+        compile_cache.store(compile_cache.Cache(compile_cache.cache_dir()), cache_key, bundle, files)
     n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
-    targets = sorted({t for p in bundle.programs.values() for t in p.outputs})
-    return f"prism: {bundle.source}: {len(bundle.programs)} program(s), {n_files} stage files " \
-           f"({', '.join(targets)}) -> {Path(out_dir)}"
+    targets = {t for p in bundle.programs.values() for t in p.outputs}
+    return summary_line(bundle.source, len(bundle.programs), n_files, targets, out_dir)

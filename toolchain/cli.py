@@ -44,11 +44,13 @@ class _VersionAction(argparse.Action):
         parser.exit(0)
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The whole command line, or (`only`) just one command's parser: `prism compile …` imports no
+    other command's module."""
     parser = argparse.ArgumentParser(prog="prism", description="Shader and pipeline cross-compiler, proven by rendering.")
     parser.add_argument("--version", action=_VersionAction)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in _command_names():
+    for name in [only] if only else _command_names():
         importlib.import_module(f"{__package__}.commands.{name}").register(sub)
     return parser
 
@@ -78,7 +80,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _main(argv: list[str] | None) -> int:
-    parser = build_parser()
+    args_in = sys.argv[1:] if argv is None else argv
+    parser = build_parser("compile" if args_in[:1] == ["compile"] else None)
     args = parser.parse_args(argv)
     if args.command != "compile":
         ensure_site()

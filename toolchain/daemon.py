@@ -217,8 +217,10 @@ def _handle(request: dict) -> dict:
         os.umask(request["umask"] & 0o777)
     os.chdir(request["cwd"])
     try:
+        key = request.get("cache_key")
         summary = compile_to_dir(request["sources"], request["out"], CompileOptions(**request["options"]),
-                                 depfile=request.get("depfile"), codegen=request.get("codegen"))
+                                 depfile=request.get("depfile"), codegen=request.get("codegen"),
+                                 cache_key=key if isinstance(key, str) and key.isalnum() else None)
         return {"status": "ok", "summary": summary}
     except PrismError as exc:
         return {"status": "error", "diagnostics": [d.__dict__ for d in exc.diagnostics]}

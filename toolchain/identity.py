@@ -27,29 +27,36 @@ def targets_dir() -> Path:
     return _targets_dir()
 
 
-def _module_name(path: Path) -> str:
-    rel = path.relative_to(PACKAGE.parent).with_suffix("")
-    parts = list(rel.parts)
+def _module_name(rel: str) -> str:
+    """`toolchain/build/cache.py` -> `toolchain.build.cache` (a package's `__init__` is the package)."""
+    parts = rel[:-3].split(os.sep)
     if parts[-1] == "__init__":
         parts.pop()
     return ".".join(parts)
 
 
-def package_files(upto: str = "cli") -> list[Path]:
-    """The package's .py and .json files of stages up to `upto`, in a stable order."""
+def _package_files(upto: str) -> list[tuple[str, str]]:
+    """(path, name relative to the package's parent) of the .py/.json... files of stages up to `upto`."""
     limit = STAGES.index(upto)
+    top = str(PACKAGE.parent)
     out = []
     for d, dirs, files in os.walk(PACKAGE):
         dirs[:] = sorted(x for x in dirs if x != "__pycache__")
         for name in sorted(files):
-            p = Path(d) / name
-            if p.suffix == ".py":
-                mod = _module_name(p)
-                if rank(mod) <= limit:
-                    out.append(p)
-            elif p.suffix in (".json", ".h", ".metal", ".js", ".html") and upto == "cli":
-                out.append(p)
+            path = os.path.join(d, name)
+            rel = os.path.relpath(path, top)
+            ext = os.path.splitext(name)[1]
+            if ext == ".py":
+                if rank(_module_name(rel)) <= limit:
+                    out.append((path, rel))
+            elif ext in (".json", ".h", ".metal", ".js", ".html") and upto == "cli":
+                out.append((path, rel))
     return out
+
+
+def package_files(upto: str = "cli") -> list[Path]:
+    """The package's .py and .json files of stages up to `upto`, in a stable order."""
+    return [Path(p) for p, _ in _package_files(upto)]
 
 
 def toolchain_identity(upto: str = "cli") -> str:
@@ -59,23 +66,26 @@ def toolchain_identity(upto: str = "cli") -> str:
 
 def _native_stat() -> tuple:
     out = []
-    for p in sorted(PACKAGE.glob("_native*")):
-        if p.suffix in (".so", ".pyd", ".dylib"):
-            st = p.stat()
-            out.append((p.name, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns))
+    for name in sorted(os.listdir(PACKAGE)):
+        if name.startswith("_native") and os.path.splitext(name)[1] in (".so", ".pyd", ".dylib"):
+            st = os.stat(os.path.join(PACKAGE, name))
+            out.append((name, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns))
     return tuple(out)
 
 
 @lru_cache(maxsize=8)
 def _identity(upto: str, targets: str, native: tuple) -> str:
     h = hashlib.sha256()
-    files = package_files(upto) + sorted(Path(targets).glob("*.toml"))
-    for p in files:
+    try:
+        profiles = sorted(n for n in os.listdir(targets) if n.endswith(".toml"))
+    except OSError:
+        profiles = []
+    for path, name in _package_files(upto) + [(os.path.join(targets, n), n) for n in profiles]:
         try:
-            data = p.read_bytes()
+            with open(path, "rb") as f:
+                data = f.read()
         except OSError:
             continue
-        name = p.relative_to(PACKAGE.parent) if p.is_relative_to(PACKAGE.parent) else p.name
         h.update(f"{name}\0{len(data)}\0".encode())
         h.update(data)
     h.update(repr(native).encode())

@@ -5,7 +5,6 @@ renderers, thresholds). Adding a target is a new profile plus, if needed, a new 
 from __future__ import annotations
 
 import os
-import tomllib
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -45,6 +44,8 @@ def targets_dir() -> Path:
 
 @lru_cache(maxsize=4)
 def _load(directory: str) -> dict[str, Target]:
+    import tomllib
+
     out = {}
     for path in sorted(Path(directory).glob("*.toml")):
         data = tomllib.loads(path.read_text(encoding="utf-8"))

@@ -1,6 +1,7 @@
 """The content-addressed build cache (`.prism-cache/` beside the pyproject by default).
 
-    objects/KK/KEY.pack     one compiled output set: every file of an output directory
+    objects/KK/KEY.pack     one compiled output set: every file of an output directory, with the sha256
+                            of those bytes in its header (a damaged or edited pack is a miss, never served)
     deps/KK/IKEY.json       for an input key, the files the last compile read (source + @includes)
     state.json              per output directory: keys, dependencies and the stat of each file written
                             (the warm path: nothing is read but this, the sources and includes)
@@ -31,7 +32,7 @@ from .fsutil import remove_stale_tmp, safe_relpath, sha256_file, write_file_atom
 FORMAT = "prism-build-cache/1"
 TAG = "CACHEDIR.TAG"
 TAG_TEXT = b"Signature: 8a477f597d28d172789f06886806bc55\n# This file is a cache directory tag created by Prism.\n"
-_PACK_MAGIC = b"PRISMPACK1\n"
+_PACK_MAGIC = b"PRISMPACK2\n"
 
 
 def _h(obj) -> str:
@@ -151,14 +152,17 @@ class Cache:
                 files[rel] = data[pos:pos + size]
                 pos += size
             meta = header.get("meta", {})
+            digest = header["sha256"]
         except (ValueError, KeyError, TypeError):
             return None
-        if pos != len(data) or not isinstance(meta, dict):
+        if pos != len(data) or not isinstance(meta, dict) or digest != hashlib.sha256(data[nl + 1:]).hexdigest():
             return None
         return {"files": files, "meta": meta}
 
     def put(self, ck: str, files: dict[str, bytes], meta: dict) -> None:
-        header = json.dumps({"files": [[rel, len(b)] for rel, b in files.items()], "meta": meta}).encode()
+        digest = hashlib.sha256(b"".join(files.values())).hexdigest()
+        header = json.dumps({"files": [[rel, len(b)] for rel, b in files.items()], "meta": meta,
+                             "sha256": digest}).encode()
         self._ensure()
         write_file_atomic(self._pack_path(ck), b"".join([_PACK_MAGIC, header, b"\n", *files.values()]))
 

@@ -39,6 +39,8 @@ def register(sub) -> None:
     p.add_argument("-q", "--quiet", action="store_true")
     p.add_argument("--no-daemon", action="store_true",
                    help="compile in this process only; start no warm compile server (also PRISM_NO_DAEMON=1)")
+    p.add_argument("--no-cache", action="store_true",
+                   help="compile even when the result cache holds this compile's outputs (also PRISM_NO_CACHE=1)")
     p.set_defaults(run=run)
 
 
@@ -54,8 +56,6 @@ def parse_defines(items: list[str]) -> dict[str, str]:
 def run(args: argparse.Namespace) -> int:
     import os
 
-    from .. import daemon
-
     options = dict(targets=args.targets.split(",") if args.targets else None, optimize=args.optimize,
                    defines=parse_defines(args.defines), include_dirs=args.include_dirs,
                    spirv_version=args.spirv_version, vulkan_version=args.vulkan_version,
@@ -66,19 +66,30 @@ def run(args: argparse.Namespace) -> int:
     sources = args.sources
     out = args.output or str(Path("build") / Path(sources[0]).stem)
     codegen = [k.strip() for k in args.codegen.split(",") if k.strip()] if args.codegen else None
+    key = None
+    from ..build import compile_cache
+
+    if compile_cache.enabled() and not args.no_cache:  # an unchanged compile: its outputs from the cache
+        cache = compile_cache.Cache(compile_cache.cache_dir())
+        key = compile_cache.input_key(cache, sources, options, codegen)
+        pack = compile_cache.lookup(cache, key)
+        if pack is not None:
+            summary = compile_cache.restore(pack, out, args.depfile)
+            if not args.quiet:
+                print(summary, file=sys.stderr)
+            return 0
+    from .. import daemon
+
     use_daemon = daemon.enabled() and not args.no_daemon
     answer = daemon.request_compile({"sources": sources, "out": out, "options": options, "depfile": args.depfile,
-                                     "codegen": codegen, "cwd": os.getcwd(), "umask": daemon.current_umask()}) \
-        if use_daemon else None
+                                     "codegen": codegen, "cwd": os.getcwd(), "umask": daemon.current_umask(),
+                                     "cache_key": key}) if use_daemon else None
     if answer is None:  # no warm server: compile here (isolated), then leave one for the next call
-        from ..cli import ensure_site
-
-        ensure_site()
         from ..build_one import compile_to_dir
         from ..options import CompileOptions
 
         summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=args.depfile, isolate=True,
-                                 codegen=codegen)
+                                 codegen=codegen, cache_key=key)
         if use_daemon:
             daemon.spawn()
     elif answer["status"] == "ok":
