@@ -1,16 +1,25 @@
-"""Benchmark (not a test): Prism's in-process compile against the stock CLI chain, side by side.
+"""Benchmark (not a test): Prism's compile against the stock CLI chain, side by side.
 
-    python bench/compile.py [--programs 120] [--jobs 2] [--repeat 7]
+    python bench/compile.py [--programs 120] [--jobs 2] [--repeat 7] [--cube-only | --glstyle-only]
 
-1. The cube, process start included: `prism compile shaders/cube.glsl` (median of --repeat runs),
-   cold (no compile server) and answered by the warm compile server (toolchain/daemon.py), against
-   the same outputs made by glslangValidator -> spirv-val -> spirv-cross (glsl330, glsl450, essl300,
-   msl) -> naga (wgsl), one process per tool invocation.
+1. The cube, one process per compile, process start included, through the real launcher `./prism`
+   (which skips ci/bootstrap while ci/ready's facts hold), every default target, in interleaved
+   rounds (so drift on a shared machine hits every column alike), medians of --repeat runs:
+   - the stock CLI chain for the same outputs: glslangValidator -> spirv-val -> spirv-cross (glsl330,
+     glsl450, essl300, msl, hlsl5, hlsl6) -> naga (wgsl), one process per tool invocation;
+   - Prism cold: no compile server, no result cache (PRISM_NO_DAEMON=1 --no-cache): a fresh
+     interpreter, imports, glslang's built-in tables, the GLSL re-parse, the MSL clang check (its
+     verdicts stay cached by content: a row below shows a first compile of new MSL);
+   - Prism answered by the warm compile server (toolchain/daemon.py, --no-cache);
+   - Prism cache hit: an unchanged re-compile answered by the result cache (toolchain/build/compile_cache.py);
+   - sokol-shdc per file, when a built sokol-shdc is on PATH.
+   Each row gives wall-clock median/min/max, the CPU time (user+sys of the process tree) and the ratio
+   to the stock chain, judged against issue 20's thresholds (cold <= 0.5x, warm <= 0.25x, hit <= 0.1x).
+   `--cube-only` runs just this part.
 2. A batch of >= 100 varied generated programs (lit loops, textures with combined and separate
    samplers, uniform arrays/structs, math chains, discard, integer attributes), compiled by Prism's
    worker pool and by the CLI chain, both with --jobs parallel workers. Stage sources for the CLI
    chain are the per-stage GLSL that Prism's front end extracts (the CLIs cannot read annotated GLSL).
-
 3. A GL-style compile against the Vulkan-style compile of the same program: shaders/gl/lit.vs +
    lit.fs (`#version 330 core`, loose uniforms) and the same shaders written for Vulkan (explicit
    locations, the uniforms in std140 blocks with set/binding), each compiled in-process to every
@@ -36,7 +45,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 CLI_TARGETS = [("glsl330", ["--version", "330", "--no-es"]), ("glsl450", ["--version", "450", "--no-es"]),
-               ("essl300", ["--version", "300", "--es"]), ("msl", ["--msl"])]
+               ("essl300", ["--version", "300", "--es"]), ("msl", ["--msl"]),
+               ("hlsl5", ["--hlsl", "--shader-model", "50"]), ("hlsl6", ["--hlsl", "--shader-model", "60"])]
+THRESHOLDS = {"cold": 0.5, "warm": 0.25, "hit": 0.1}  # issue 20: Prism / stock chain, wall-clock medians
 
 
 # ---- generated programs ------------------------------------------------------------------------
@@ -143,30 +154,109 @@ def generate(n: int, out: Path) -> list[Path]:
 
 # ---- Prism ----------------------------------------------------------------------------------------
 
-def prism_command() -> list[str]:
-    """The installed `prism` launcher (what users run; ci/bootstrap writes it), else python -m."""
-    import sysconfig
+def timed(cmd: list[str], env: dict | None = None) -> tuple[float, float, subprocess.CompletedProcess]:
+    """(wall ms, CPU ms of the process and the children it waited for, result) of one process."""
+    import resource
 
-    launcher = Path(sysconfig.get_paths()["scripts"]) / "prism"
-    return [str(launcher)] if launcher.exists() else [sys.executable, "-m", "toolchain.cli"]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t = time.perf_counter()
+    r = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    wall = (time.perf_counter() - t) * 1000
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime) * 1000
+    return wall, cpu, r
 
 
-def prism_cube(source: Path, out: Path, repeat: int, *, server: bool) -> list[float]:
-    """Wall ms of whole `prism compile` processes: without the warm server (PRISM_NO_DAEMON=1: a cold
-    interpreter, imports and glslang tables every time) or answered by it (started by a first call)."""
-    env = dict(os.environ, PYTHONPATH=str(ROOT), PRISM_NO_DAEMON="0" if server else "1")
-    cmd = prism_command() + ["compile", str(source), "-o", str(out), "-q"]
-    if server:
-        subprocess.run(cmd, env=env, capture_output=True)  # cold: compiles, then leaves a server
-        time.sleep(2.0)  # let it warm up
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        r = subprocess.run(cmd, env=env, capture_output=True, text=True)
-        times.append((time.perf_counter() - t) * 1000)
+def launcher_ready() -> bool:
+    """Whether ./prism will go straight to Python (ci/ready's facts hold) rather than run ci/bootstrap."""
+    r = subprocess.run(["bash", "-c", '. "$1/ci/ready" && prism_ready "$1"', "-", str(ROOT)])
+    return r.returncode == 0
+
+
+def cube_rows(cube: Path, tmp: Path, repeat: int) -> dict[str, tuple[list[float], list[float]]]:
+    """{row: (wall ms, CPU ms)} for the stock chain and each Prism mode, in interleaved rounds."""
+    prism = [str(ROOT / "prism"), "compile", str(cube), "-q"]
+    base = {k: v for k, v in os.environ.items() if not k.startswith("PRISM_")}
+    runtime = tmp / "runtime"
+    runtime.mkdir(mode=0o700)
+    env = {
+        "cold": dict(base, PRISM_NO_DAEMON="1", PRISM_NO_CACHE="1"),
+        "warm": dict(base, PRISM_NO_DAEMON="0", PRISM_NO_CACHE="1", XDG_RUNTIME_DIR=str(runtime),
+                     PRISM_DAEMON_IDLE="60"),
+        "hit": dict(base, PRISM_NO_DAEMON="1", PRISM_COMPILE_CACHE=str(tmp / "compile-cache")),
+    }
+    outs = {mode: tmp / f"cube-{mode}" for mode in env}
+    for mode, e in env.items():  # prime: a server left behind, a cache filled, the MSL verdicts cached
+        r = subprocess.run(prism + ["-o", str(outs[mode])], env=e, capture_output=True, text=True)
         if r.returncode:
-            raise SystemExit(r.stderr)
-    return times
+            raise SystemExit(f"prism compile ({mode}) failed:\n{r.stderr}")
+    time.sleep(2.0)  # the server warms its tables
+    stages = extract_stages([cube], tmp / "cli")[0][1]
+    sokol = shutil.which("sokol-shdc")
+    rows: dict[str, tuple[list[float], list[float]]] = {}
+
+    def add(row: str, wall: float, cpu: float) -> None:
+        rows.setdefault(row, ([], []))
+        rows[row][0].append(wall)
+        rows[row][1].append(cpu)
+
+    for _ in range(repeat):
+        import resource
+
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t = time.perf_counter()
+        ok, why = cli_chain(stages)
+        wall = (time.perf_counter() - t) * 1000
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        if not ok:
+            raise SystemExit(f"stock chain failed: {why}")
+        add("stock", wall, (after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime) * 1000)
+        for mode, e in env.items():
+            wall, cpu, r = timed(prism + ["-o", str(outs[mode])], e)
+            if r.returncode:
+                raise SystemExit(f"prism compile ({mode}) failed:\n{r.stderr}")
+            add(mode, wall, cpu)
+        fresh = dict(env["cold"], PRISM_CACHE_DIR=str(tmp / f"msl-fresh-{len(rows['stock'][0])}"))
+        wall, cpu, r = timed(prism + ["-o", str(outs["cold"])], fresh)
+        add("cold-new-msl", wall, cpu)
+        if sokol:
+            wall, cpu, r = timed([sokol, "--input", str(cube), "--output", str(tmp / "cube.h"),
+                                  "--slang", "glsl410:glsl300es:metal_macos:hlsl5:wgsl:spirv_vk"])
+            add("sokol-shdc", wall, cpu)
+    same = [tree(outs[m]) for m in env]
+    if not all(t == same[0] for t in same):
+        raise SystemExit("the cold, warm and cached compiles wrote different outputs")
+    return rows
+
+
+def tree(d: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(d)): p.read_bytes() for p in sorted(d.rglob("*")) if p.is_file()}
+
+
+def report_cube(rows: dict, repeat: int) -> bool:
+    """Print the cube table; True when every threshold is met."""
+    stock = statistics.median(rows["stock"][0])
+    names = {"stock": f"stock CLI chain ({9 * 2} processes)", "cold": "Prism cold (no server, no cache)",
+             "warm": "Prism, warm compile server", "hit": "Prism, result-cache hit",
+             "cold-new-msl": "Prism cold, MSL clang check not cached", "sokol-shdc": "sokol-shdc (per file)"}
+    print(f"cube (shaders/cube.glsl, every default target), one `./prism compile` process each, process start "
+          f"included; {repeat} interleaved rounds, medians:")
+    print(f"  {'':40s} {'wall ms':>8s} {'min':>6s} {'max':>6s} {'CPU ms':>7s} {'ratio':>7s}  issue 20")
+    ok = True
+    for row, (walls, cpus) in rows.items():
+        m = statistics.median(walls)
+        verdict = ""
+        if row in THRESHOLDS:
+            passed = m / stock <= THRESHOLDS[row]
+            ok &= passed
+            verdict = f"{'PASS' if passed else 'FAIL'} (<= {THRESHOLDS[row]}x)"
+        print(f"  {names[row]:40s} {m:8.0f} {min(walls):6.0f} {max(walls):6.0f} {statistics.median(cpus):7.0f} "
+              f"{m / stock:6.2f}x  {verdict}")
+    if "sokol-shdc" not in rows:
+        print("  (sokol-shdc: none on PATH, `which sokol-shdc` found nothing: skipped)")
+    print(f"  load average while measuring: {' '.join(f'{x:.1f}' for x in os.getloadavg())} "
+          f"on {os.cpu_count()} CPUs (CPU ms: user+sys of the process tree, less sensitive to load)")
+    return ok
 
 
 def _prism_job(source: str, out: str) -> int:
@@ -301,39 +391,29 @@ def main() -> None:
     ap.add_argument("--programs", type=int, default=120)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--repeat", type=int, default=7)
-    ap.add_argument("--glstyle-only", action="store_true", help="only the GL-style vs Vulkan-style comparison")
+    part = ap.add_mutually_exclusive_group()
+    part.add_argument("--glstyle-only", action="store_true", help="only the GL-style vs Vulkan-style comparison")
+    part.add_argument("--cube-only", action="store_true", help="only the one-shot cube compile table")
     args = ap.parse_args()
     if args.glstyle_only:
         with tempfile.TemporaryDirectory() as tmp:
             glstyle_vs_vulkan(Path(tmp), args.repeat)
         return
     have_cli = all(shutil.which(t) for t in ("glslangValidator", "spirv-val", "spirv-cross", "naga"))
+    if not launcher_ready():
+        print("note: ./prism will run ci/bootstrap first (ci/ready's facts changed); the first call pays it")
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         (tmp / "src").mkdir()
         (tmp / "cli").mkdir()
-        sources = generate(args.programs, tmp / "src")
         cube = ROOT / "shaders" / "cube.glsl"
-
-        cold = prism_cube(cube, tmp / "cube-out", args.repeat, server=False)
-        warm = prism_cube(cube, tmp / "cube-out", args.repeat, server=True)
-        print(f"cube, one `{' '.join(Path(c).name for c in prism_command())} compile` process (start included), "
-              f"{args.repeat} runs:")
-        print(f"  no server (PRISM_NO_DAEMON=1):        median {statistics.median(cold):.0f} ms "
-              f"(min {min(cold):.0f}, max {max(cold):.0f})")
-        print(f"  answered by the warm compile server:  median {statistics.median(warm):.0f} ms "
-              f"(min {min(warm):.0f}, max {max(warm):.0f})")
         if have_cli:
-            cube_progs = extract_stages([cube], tmp / "cli")
-            cli_cube = []
-            for _ in range(args.repeat):
-                t = time.perf_counter()
-                cli_chain(cube_progs[0][1])
-                cli_cube.append((time.perf_counter() - t) * 1000)
-            print(f"  stock CLI chain (14 processes):       median {statistics.median(cli_cube):.0f} ms"
-                  f"  -> ratio CLI / prism: {statistics.median(cli_cube) / statistics.median(cold):.2f}x cold, "
-                  f"{statistics.median(cli_cube) / statistics.median(warm):.2f}x with the server")
-
+            report_cube(cube_rows(cube, tmp, args.repeat), args.repeat)
+        else:
+            print("cube: the stock CLIs (glslangValidator, spirv-val, spirv-cross, naga) are not installed: no baseline")
+        if args.cube_only:
+            return
+        sources = generate(args.programs, tmp / "src")
         n = len(sources)
         wall, ok, fails = prism_batch(sources, tmp / "prism-out", args.jobs)
         print(f"\nbatch of {n} programs, {args.jobs} jobs:")

@@ -9,6 +9,9 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+# Tests compile for real: `prism compile`'s result cache (toolchain.build.compile_cache) stays off
+# unless a test turns it on with a cache directory of its own.
+os.environ.setdefault("PRISM_NO_CACHE", "1")
 SHADERS = ROOT / "shaders"
 
 

@@ -78,6 +78,27 @@ class _Tracked:
         return call
 
 
+_warmed: set[tuple[int, bool, bool]] = set()
+
+
+def warm_glslang(version: int, es: bool = False, vulkan: bool = False) -> None:
+    """Build glslang's built-in symbol table of one dialect now, at most once per process (glslang keeps
+    it for the process: the first parse of a dialect costs ~10-100 ms, later ones nothing). `vulkan`:
+    the Vulkan-rules table of the hub (`glsl_to_spirv`), else the GL/ES one of the re-parse
+    (`glsl_check`). The call is a fixed trivial source, so it goes to the raw module without a
+    breadcrumb: it may run on a thread beside a tracked call without hiding that call's budget."""
+    key = (int(version), bool(es), bool(vulkan))
+    if key in _warmed:
+        return
+    _warmed.add(key)
+    raw = native()._module
+    src = f"#version {key[0]}{' es' if es else ''}\nvoid main() {{}}\n"
+    if vulkan:
+        raw.glsl_to_spirv(src, "vertex")
+    else:
+        raw.glsl_check(src, "vertex")
+
+
 @lru_cache(maxsize=1)
 def native() -> Any:
     try:

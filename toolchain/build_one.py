@@ -4,6 +4,7 @@ the parallel GLSL re-parse, writing, depfiles and generated structs)."""
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 from .errors import Diagnostic, PrismError
@@ -14,6 +15,40 @@ def compile_job(sources: list[str], options) -> object:
     from .compiler import compile_source
 
     return compile_source(sources, options)
+
+
+_VERSION = re.compile(rb"^[ \t]*#[ \t]*version[ \t]+(\d+)", re.M)
+
+
+def hub_dialect(sources: list[str]) -> int | None:
+    """The GLSL version glslang will parse the hub stages of `sources` at (a guess from the first file:
+    annotated and GL-style sources become `#version 450`, a Vulkan stage file keeps a higher version;
+    None for WGSL, which naga reads). A wrong guess costs only a table built for nothing."""
+    first = sources[0]
+    if first.lower().endswith(".wgsl"):
+        return None
+    try:
+        with open(first, "rb") as f:
+            m = _VERSION.search(f.read(1 << 16))
+    except OSError:
+        return None
+    return max(450, int(m.group(1))) if m and first.lower().endswith(_STAGE_FILES) else 450
+
+
+_STAGE_FILES = (".vert", ".frag", ".comp", ".geom")
+
+
+def isolated_compile_job(sources: list[str], options) -> object:
+    """`compile_job` in a fresh worker: glslang builds the hub's built-in table on a thread (the GIL
+    released) while Python imports the compiler, so the two overlap."""
+    import threading
+
+    version = hub_dialect(sources)
+    if version is not None:
+        from ._native_loader import warm_glslang
+
+        threading.Thread(target=warm_glslang, args=(version, False, True), daemon=True).start()
+    return compile_job(sources, options)
 
 
 def compile_bundle(sources: list[str], options, *, isolate: bool = False):
@@ -30,7 +65,7 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False):
     checker = Checker(targets_mod.resolve(options.targets))
     try:
         deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
-        result = next(run_jobs(compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
+        result = next(run_jobs(isolated_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
                                describe=lambda key: ", ".join(key)))
         if result.status == "ok":
             checker.check(result.value, sources[0])

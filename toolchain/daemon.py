@@ -190,17 +190,14 @@ def _warm() -> None:
     """Load everything a compile touches and build every glslang table a compile needs."""
     from . import compiler, pipeline  # noqa: F401
     from . import targets as targets_mod
-    from ._native_loader import native
+    from ._native_loader import warm_glslang
     from .back import emitter, spirv_cross_glsl
 
-    n = native()
-    for stage in ("vertex", "fragment"):
-        n.glsl_to_spirv("#version 450\nvoid main() {}\n", stage)
+    warm_glslang(450, vulkan=True)
     for t in targets_mod.all_targets().values():
         emitter(t.emitter)
         if t.emitter == "spirv_cross_glsl":
-            version, es = spirv_cross_glsl.dialect(t)
-            n.glsl_check(f"#version {version}{' es' if es else ''}\nvoid main() {{}}\n", "vertex")
+            warm_glslang(*spirv_cross_glsl.dialect(t))
 
 
 def _handle(request: dict) -> dict:

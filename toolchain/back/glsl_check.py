@@ -21,11 +21,11 @@ def _checker(conn, dialects: list[tuple[int, bool]], parent: int) -> None:
 
     harden_worker(parent)  # dies with `prism compile`, does not hold its stdout
     faulthandler.disable()
-    from .._native_loader import native
+    from .._native_loader import native, warm_glslang
 
     n = native()
     for version, es in dialects:  # warm: build each dialect's built-in symbol table now
-        n.glsl_check(f"#version {version}{' es' if es else ''}\nvoid main() {{}}\n", "vertex")
+        warm_glslang(version, es)
     try:
         items = conn.recv()
     except EOFError:
