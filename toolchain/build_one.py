@@ -159,7 +159,7 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
 
     check_outputs(out_dir, depfile)
     bundle = compile_bundle(sources, options, isolate=isolate)
-    if getattr(options, "msl_check", False):
+    if getattr(options, "msl_check", False) and any("msl" in p.outputs for p in bundle.programs.values()):
         from .back.msl.check import check_bundle
         check_bundle(bundle)
     files = output_files(bundle, codegen)

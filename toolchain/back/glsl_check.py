@@ -37,9 +37,13 @@ class Checker:
     """A forked checker process for the GLSL dialects of `targets` (Target profiles)."""
 
     def __init__(self, targets):
-        from . import spirv_cross_glsl
+        gl = [t for t in targets if t.emitter == "spirv_cross_glsl"]
+        if gl:  # (the emitter's module only when a GL target is asked for)
+            from . import spirv_cross_glsl
 
-        self.dialects = sorted({spirv_cross_glsl.dialect(t) for t in targets if t.emitter == "spirv_cross_glsl"})
+            self.dialects = sorted({spirv_cross_glsl.dialect(t) for t in gl})
+        else:
+            self.dialects = []
         self.proc = None
         self.sent = False
         if self.dialects:

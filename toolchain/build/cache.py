@@ -5,7 +5,8 @@
     deps/KK/IKEY.json       for an input key, the files the last compile read (source + @includes)
     state.json              per output directory: keys, dependencies and the stat of each file written
                             (the warm path: nothing is read but this, the sources and includes)
-    tools.json              tool_versions() per toolchain stamp (so a no-op build never loads the native core)
+    tools.json              tool_versions() per toolchain stamp, the last 8 (so a no-op build never loads the
+                            native core)
     lock                    flock'ed while state.json is merged
     CACHEDIR.TAG            marks the directory as Prism's cache (`prism build --clean` removes only such)
 
@@ -33,6 +34,7 @@ FORMAT = "prism-build-cache/1"
 TAG = "CACHEDIR.TAG"
 TAG_TEXT = b"Signature: 8a477f597d28d172789f06886806bc55\n# This file is a cache directory tag created by Prism.\n"
 _PACK_MAGIC = b"PRISMPACK2\n"
+_STAMPS_KEPT = 8
 
 
 def _h(obj) -> str:
@@ -87,18 +89,23 @@ class Cache:
 
     # ---- tool versions without the native core ------------------------------------------------
     def tool_versions(self, stamp: str) -> dict:
+        """tool_versions() of the toolchain `stamp`; remembered for the last `_STAMPS_KEPT` stamps (a
+        checkout switched back and forth keeps its hits)."""
         path = self.root / "tools.json"
         try:
-            known = json.loads(path.read_text())
-            if known.get("stamp") == stamp:
-                return known["versions"]
-        except (OSError, ValueError, KeyError):
-            pass
+            known = json.loads(path.read_text()).get("stamps")
+            if not isinstance(known, dict):
+                known = {}
+        except (OSError, ValueError, AttributeError):
+            known = {}
+        if isinstance(known.get(stamp), dict):
+            return known[stamp]
         from ..compiler import tool_versions  # loads the native core: only after a toolchain change
 
         versions = tool_versions()
         self._ensure()
-        write_file_atomic(path, json.dumps({"stamp": stamp, "versions": versions}).encode())
+        kept = {k: v for k, v in list(known.items())[-(_STAMPS_KEPT - 1):] if k != stamp}
+        write_file_atomic(path, json.dumps({"stamps": {**kept, stamp: versions}}).encode())
         return versions
 
     # ---- keys ---------------------------------------------------------------------------------
