@@ -184,3 +184,18 @@ def test_spirv_only_loads_no_other_emitter(tmp_path):
                        env=dict(os.environ, PYTHONPATH=str(ROOT)), cwd=tmp_path, timeout=120)
     assert r.returncode == 0, r.stderr
     assert set(json.loads(r.stdout)) == {"toolchain.back", "toolchain.back.spirv"}
+
+
+def test_the_hub_table_warmed_ahead_is_the_dialect_the_hub_parses(tmp_path):
+    from toolchain.build_one import hub_dialect
+
+    (tmp_path / "a.vert").write_text("#version 460\nvoid main() {}\n")
+    (tmp_path / "gl.vert").write_text("#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n")
+    (tmp_path / "m.wgsl").write_text("@vertex fn vs() -> @builtin(position) vec4<f32> { return vec4<f32>(0.0); }\n")
+    assert hub_dialect([str(SHADERS / "cube.glsl")]) == 450  # annotated sources become #version 450
+    assert hub_dialect([str(tmp_path / "a.vert")]) == 460
+    assert hub_dialect([str(tmp_path / "gl.vert")]) == 450  # GL-style: rewritten to 450
+    assert hub_dialect([str(tmp_path / "m.wgsl")]) is None  # naga reads WGSL: no glslang table
+    assert hub_dialect([str(tmp_path / "missing.vert")]) is None
+    os.mkfifo(tmp_path / "fifo.vert")  # never opened for reading (it would block): the front end refuses it
+    assert hub_dialect([str(tmp_path / "fifo.vert")]) is None

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 import re
+import stat
 from pathlib import Path
 
 from .errors import Diagnostic, PrismError
@@ -27,11 +28,18 @@ def hub_dialect(sources: list[str]) -> int | None:
     first = sources[0]
     if first.lower().endswith(".wgsl"):
         return None
+    try:  # never blocks: a FIFO or a device is not read (the front end refuses it with a located error)
+        fd = os.open(first, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+    except (OSError, ValueError):
+        return None
     try:
-        with open(first, "rb") as f:
-            m = _VERSION.search(f.read(1 << 16))
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            return None
+        m = _VERSION.search(os.read(fd, 1 << 16))
     except OSError:
         return None
+    finally:
+        os.close(fd)
     return max(450, int(m.group(1))) if m and first.lower().endswith(_STAGE_FILES) else 450
 
 
@@ -47,7 +55,13 @@ def isolated_compile_job(sources: list[str], options) -> object:
     if version is not None:
         from ._native_loader import warm_glslang
 
-        threading.Thread(target=warm_glslang, args=(version, False, True), daemon=True).start()
+        def warm() -> None:
+            try:
+                warm_glslang(version, vulkan=True)
+            except BaseException:  # noqa: BLE001 - only a head start: the compile itself reports any failure
+                pass
+
+        threading.Thread(target=warm, daemon=True).start()
     return compile_job(sources, options)
 
 
