@@ -400,6 +400,9 @@ def main() -> None:
             glstyle_vs_vulkan(Path(tmp), args.repeat)
         return
     have_cli = all(shutil.which(t) for t in ("glslangValidator", "spirv-val", "spirv-cross", "naga"))
+    # The package's bytecode, as an installed package has it (PYTHONDONTWRITEBYTECODE=1 would otherwise
+    # make every `prism` process compile its modules from source).
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "toolchain")], capture_output=True)
     if not launcher_ready():
         print("note: ./prism will run ci/bootstrap first (ci/ready's facts changed); the first call pays it")
     with tempfile.TemporaryDirectory() as tmp:

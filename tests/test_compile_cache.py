@@ -199,3 +199,10 @@ def test_the_hub_table_warmed_ahead_is_the_dialect_the_hub_parses(tmp_path):
     assert hub_dialect([str(tmp_path / "missing.vert")]) is None
     os.mkfifo(tmp_path / "fifo.vert")  # never opened for reading (it would block): the front end refuses it
     assert hub_dialect([str(tmp_path / "fifo.vert")]) is None
+
+
+def test_an_unusable_cache_directory_only_costs_the_hit(project):
+    (project / "file").write_text("not a directory")
+    for _ in range(2):
+        rc, modules, err = run(project, "cube.glsl", "-o", "a", "--targets", "spirv", cache=project / "file" / "c")
+        assert rc == 0 and compiled(modules) and "Traceback" not in err, err

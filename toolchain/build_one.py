@@ -165,10 +165,10 @@ def check_outputs(out_dir: str, depfile: str | None) -> None:
 
 
 def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | None = None,
-                   isolate: bool = False, codegen=None, cache_key: str | None = None) -> str:
+                   isolate: bool = False, codegen=None, cache: tuple[str, str] | None = None) -> str:
     """Compile and write atomically; returns a one-line summary. `codegen`: kinds of uniform-struct
-    code to add ("python" -> OUT/MODULE_uniforms.py, "c" -> OUT/MODULE_uniforms.h). `cache_key`: the
-    compile cache's input key (`toolchain.build.compile_cache`): the outputs are stored under it."""
+    code to add ("python" -> OUT/MODULE_uniforms.py, "c" -> OUT/MODULE_uniforms.h). `cache`: (directory,
+    input key) of the result cache (`toolchain.build.compile_cache`): the outputs are stored there."""
     from .build.compile_cache import summary_line
 
     check_outputs(out_dir, depfile)
@@ -183,10 +183,10 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
             write_depfile(depfile, out_dir, bundle.dependencies)
     except OSError as exc:
         raise PrismError(Diagnostic(str(out_dir), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
-    if cache_key:
+    if cache:
         from .build import compile_cache
 
-        compile_cache.store(compile_cache.Cache(compile_cache.cache_dir()), cache_key, bundle, files)
+        compile_cache.store(compile_cache.Cache(Path(cache[0])), cache[1], bundle, files)
     n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
     targets = {t for p in bundle.programs.values() for t in p.outputs}
     return summary_line(bundle.source, len(bundle.programs), n_files, targets, out_dir)

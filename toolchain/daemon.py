@@ -214,10 +214,12 @@ def _handle(request: dict) -> dict:
         os.umask(request["umask"] & 0o777)
     os.chdir(request["cwd"])
     try:
-        key = request.get("cache_key")
+        cache = request.get("cache")  # the client's result cache: (directory, input key)
+        ok = isinstance(cache, list) and len(cache) == 2 and all(isinstance(c, str) for c in cache) \
+            and os.path.isabs(cache[0]) and cache[1].isalnum()
         summary = compile_to_dir(request["sources"], request["out"], CompileOptions(**request["options"]),
                                  depfile=request.get("depfile"), codegen=request.get("codegen"),
-                                 cache_key=key if isinstance(key, str) and key.isalnum() else None)
+                                 cache=tuple(cache) if ok else None)
         return {"status": "ok", "summary": summary}
     except PrismError as exc:
         return {"status": "error", "diagnostics": [d.__dict__ for d in exc.diagnostics]}

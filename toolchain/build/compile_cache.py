@@ -60,6 +60,17 @@ def input_key(cache: Cache, sources: list[str], options: dict, codegen) -> str:
                            options=options, codegen=codegen, msl_checker=_msl_checker(options), kind="compile")
 
 
+def find(sources: list[str], options: dict, codegen) -> tuple[tuple[str, str] | None, dict | None]:
+    """((cache directory, input key), the pack when this compile is cached). A cache directory that
+    cannot be read or written gives (None, None): the compile runs uncached."""
+    cache = Cache(cache_dir().absolute())
+    try:
+        ik = input_key(cache, sources, options, codegen)
+    except OSError:
+        return None, None
+    return (str(cache.root), ik), lookup(cache, ik)
+
+
 def summary_line(source: str, programs: int, stage_files: int, targets, out_dir: str) -> str:
     """The one line `prism compile` prints (the same for a compile and a cache hit)."""
     return f"prism: {source}: {programs} program(s), {stage_files} stage files " \

@@ -66,13 +66,11 @@ def run(args: argparse.Namespace) -> int:
     sources = args.sources
     out = args.output or str(Path("build") / Path(sources[0]).stem)
     codegen = [k.strip() for k in args.codegen.split(",") if k.strip()] if args.codegen else None
-    key = None
+    cached = None  # (directory, input key) of the result cache
     from ..build import compile_cache
 
     if compile_cache.enabled() and not args.no_cache:  # an unchanged compile: its outputs from the cache
-        cache = compile_cache.Cache(compile_cache.cache_dir())
-        key = compile_cache.input_key(cache, sources, options, codegen)
-        pack = compile_cache.lookup(cache, key)
+        cached, pack = compile_cache.find(sources, options, codegen)
         if pack is not None:
             summary = compile_cache.restore(pack, out, args.depfile)
             if not args.quiet:
@@ -83,13 +81,13 @@ def run(args: argparse.Namespace) -> int:
     use_daemon = daemon.enabled() and not args.no_daemon
     answer = daemon.request_compile({"sources": sources, "out": out, "options": options, "depfile": args.depfile,
                                      "codegen": codegen, "cwd": os.getcwd(), "umask": daemon.current_umask(),
-                                     "cache_key": key}) if use_daemon else None
+                                     "cache": cached}) if use_daemon else None
     if answer is None:  # no warm server: compile here (isolated), then leave one for the next call
         from ..build_one import compile_to_dir
         from ..options import CompileOptions
 
         summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=args.depfile, isolate=True,
-                                 codegen=codegen, cache_key=key)
+                                 codegen=codegen, cache=cached)
         if use_daemon:
             daemon.spawn()
     elif answer["status"] == "ok":
