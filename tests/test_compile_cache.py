@@ -150,11 +150,12 @@ def test_a_hit_refuses_an_output_prism_did_not_make(project):
 
 
 def test_glslang_tables_are_warmed_once_per_dialect_and_process(monkeypatch):
+    """The compile server warms every table a request needs, each dialect once, however often asked."""
     from toolchain import _native_loader, daemon
 
     raw = _native_loader.native()._module
     calls = []
-    for name in ("glsl_to_spirv", "glsl_check"):
+    for name in ("glsl_to_spirv", "glsl_check", "hlsl_to_spirv"):
         real = getattr(raw, name)
         monkeypatch.setattr(raw, name, lambda src, *a, _real=real, _n=name, **k: calls.append((_n, src)) or _real(src, *a, **k))
     monkeypatch.setattr(_native_loader, "_warmed", set())
@@ -162,6 +163,9 @@ def test_glslang_tables_are_warmed_once_per_dialect_and_process(monkeypatch):
     daemon._warm()
     _native_loader.warm_glslang(330)
     _native_loader.warm_glslang(450, vulkan=True)
+    _native_loader.warm_glslang(hlsl=True)
+    # the server's forks inherit the HLSL front end's table too (else each request built it again)
+    assert [c for c in calls if c[0] == "hlsl_to_spirv"] == [("hlsl_to_spirv", _native_loader._HLSL_WARM)]
     warm = [c for c in calls if c[1].endswith("void main() {}\n")]
     assert len(warm) == len(set(warm)) and ("glsl_to_spirv", "#version 450\nvoid main() {}\n") in warm
     assert {c[1].split("\n")[0] for c in warm if c[0] == "glsl_check"} == {"#version 330", "#version 410",

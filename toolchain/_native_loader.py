@@ -78,22 +78,27 @@ class _Tracked:
         return call
 
 
-_warmed: set[tuple[int, bool, bool]] = set()
+_warmed: set[tuple[str, int, bool]] = set()
+_HLSL_WARM = "float4 main() : SV_Position { return float4(0, 0, 0, 1); }\n"
 
 
-def warm_glslang(version: int, es: bool = False, vulkan: bool = False) -> None:
+def warm_glslang(version: int = 450, es: bool = False, vulkan: bool = False, hlsl: bool = False) -> None:
     """Build glslang's built-in symbol table of one dialect now, at most once per process (glslang keeps
-    it for the process: the first parse of a dialect costs ~10-100 ms, later ones nothing). `vulkan`:
-    the Vulkan-rules table of the hub (`glsl_to_spirv`), else the GL/ES one of the re-parse
+    it for the process: the first parse of a dialect costs ~10-100 ms, later ones nothing; a fork
+    inherits it). `vulkan`: the Vulkan-rules table of the hub (`glsl_to_spirv`); `hlsl`: the HLSL front
+    end's table (`hlsl_to_spirv`, the HLSL targets' re-parse); else the GL/ES one of the GLSL re-parse
     (`glsl_check`). The call is a fixed trivial source, so it goes to the raw module without a
     breadcrumb: it may run on a thread beside a tracked call without hiding that call's budget."""
-    key = (int(version), bool(es), bool(vulkan))
+    kind = "hlsl" if hlsl else "vulkan" if vulkan else "gl"
+    key = (kind, 0 if hlsl else int(version), bool(es) and not hlsl)
     if key in _warmed:
         return
     _warmed.add(key)
     raw = native()._module
-    src = f"#version {key[0]}{' es' if es else ''}\nvoid main() {{}}\n"
-    if vulkan:
+    src = f"#version {key[1]}{' es' if key[2] else ''}\nvoid main() {{}}\n"
+    if hlsl:
+        raw.hlsl_to_spirv(_HLSL_WARM, "vertex")
+    elif vulkan:
         raw.glsl_to_spirv(src, "vertex")
     else:
         raw.glsl_check(src, "vertex")

@@ -194,6 +194,7 @@ def _warm() -> None:
     from .back import emitter, spirv_cross_glsl
 
     warm_glslang(450, vulkan=True)
+    warm_glslang(hlsl=True)  # the HLSL targets re-parse their output: else every request's fork builds it
     for t in targets_mod.all_targets().values():
         emitter(t.emitter)
         if t.emitter == "spirv_cross_glsl":
