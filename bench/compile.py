@@ -190,7 +190,9 @@ def cube_rows(cube: Path, tmp: Path, repeat: int) -> dict[str, tuple[list[float]
         r = subprocess.run(prism + ["-o", str(outs[mode])], env=e, capture_output=True, text=True)
         if r.returncode:
             raise SystemExit(f"prism compile ({mode}) failed:\n{r.stderr}")
-    time.sleep(2.0)  # the server warms its tables
+    deadline = time.monotonic() + 120  # the server binds its socket once its tables are warm
+    while not list((runtime / f"prism-{os.getuid()}").glob("compile-*.sock")) and time.monotonic() < deadline:
+        time.sleep(0.2)
     stages = extract_stages([cube], tmp / "cli")[0][1]
     sokol = shutil.which("sokol-shdc")
     rows: dict[str, tuple[list[float], list[float]]] = {}

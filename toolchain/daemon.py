@@ -186,8 +186,28 @@ def _ensure_user_dir() -> bool:
 
 # ---- server ---------------------------------------------------------------------------------------
 
+_WARM_SOURCE = """@vs vs
+layout(binding=0) uniform vs_params { mat4 mvp; };
+in vec4 position;
+in vec2 uv0;
+out vec2 uv;
+void main() { gl_Position = mvp * position; uv = uv0; }
+@end
+@fs fs
+layout(binding=0) uniform texture2D tex;
+layout(binding=0) uniform sampler smp;
+in vec2 uv;
+out vec4 frag;
+void main() { frag = texture(sampler2D(tex, smp), uv); }
+@end
+@program warm vs fs
+"""
+
+
 def _warm() -> None:
-    """Load everything a compile touches and build every glslang table a compile needs."""
+    """Load everything a compile touches and build every glslang table a compile needs: the tables
+    one by one, then one whole compile of a small program to every default target (what a request's
+    fork would otherwise import and set up again each time: descriptors, the MSL check, writing)."""
     from . import compiler, pipeline  # noqa: F401
     from . import targets as targets_mod
     from ._native_loader import warm_glslang
@@ -199,6 +219,16 @@ def _warm() -> None:
         emitter(t.emitter)
         if t.emitter == "spirv_cross_glsl":
             warm_glslang(*spirv_cross_glsl.dialect(t))
+    from .build_one import compile_to_dir
+    from .options import CompileOptions
+
+    with tempfile.TemporaryDirectory(prefix="prism-warm-") as tmp:
+        src = Path(tmp) / "warm.glsl"
+        src.write_text(_WARM_SOURCE)
+        try:
+            compile_to_dir([str(src)], str(Path(tmp) / "out"), CompileOptions())
+        except Exception:  # noqa: BLE001 - only a warm-up: a request reports its own failures
+            pass
 
 
 def _handle(request: dict) -> dict:
