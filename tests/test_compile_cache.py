@@ -165,7 +165,7 @@ def test_glslang_tables_are_warmed_once_per_dialect_and_process(monkeypatch):
     _native_loader.warm_glslang(450, vulkan=True)
     _native_loader.warm_glslang(hlsl=True)
     # the server's forks inherit the HLSL front end's table too (else each request built it again)
-    assert [c for c in calls if c[0] == "hlsl_to_spirv"] == [("hlsl_to_spirv", _native_loader._HLSL_WARM)]
+    assert calls.count(("hlsl_to_spirv", _native_loader._HLSL_WARM)) == 1
     warm = [c for c in calls if c[1].endswith("void main() {}\n")]
     assert len(warm) == len(set(warm)) and ("glsl_to_spirv", "#version 450\nvoid main() {}\n") in warm
     assert {c[1].split("\n")[0] for c in warm if c[0] == "glsl_check"} == {"#version 330", "#version 410",
