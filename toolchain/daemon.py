@@ -253,7 +253,7 @@ def _handle(request: dict) -> dict:
                                  cache=tuple(cache) if ok else None)
         return {"status": "ok", "summary": summary}
     except PrismError as exc:
-        return {"status": "error", "diagnostics": [d.__dict__ for d in exc.diagnostics]}
+        return {"status": "error", "diagnostics": [d.as_dict() for d in exc.diagnostics]}
 
 
 def _child(conn: socket.socket, done_w: int, crumb, server: int) -> None:

@@ -22,9 +22,10 @@ PACKAGE = Path(__file__).resolve().parent
 
 
 def targets_dir() -> Path:
-    from .targets import targets_dir as _targets_dir
-
-    return _targets_dir()
+    """Where the target profiles live: $PRISM_TARGETS_DIR, else `targets/` beside the package (here, so
+    that the identity is computed without loading the profiles' parser: `toolchain.targets` re-exports it)."""
+    env = os.environ.get("PRISM_TARGETS_DIR")
+    return Path(env) if env else PACKAGE.parent / "targets"
 
 
 def _module_name(rel: str) -> str:

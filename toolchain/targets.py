@@ -4,12 +4,12 @@ renderers, thresholds). Adding a target is a new profile plus, if needed, a new 
 """
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
 from .errors import Diagnostic, PrismError
+from .identity import targets_dir  # noqa: F401 - where the profiles live (defined there, used here)
 
 
 @dataclass(frozen=True)
@@ -36,10 +36,6 @@ class Target:
         return "PRISM_" + self.name.upper().replace("-", "_")
 
 
-def targets_dir() -> Path:
-    """Where the profiles live: $PRISM_TARGETS_DIR, else `targets/` beside the package."""
-    env = os.environ.get("PRISM_TARGETS_DIR")
-    return Path(env) if env else Path(__file__).resolve().parent.parent / "targets"
 
 
 @lru_cache(maxsize=4)

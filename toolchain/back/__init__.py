@@ -12,39 +12,13 @@ and optionally (the compile driver calls these hooks; it never names an emitter)
 """
 from __future__ import annotations
 
-import importlib
-from dataclasses import dataclass, field
-from types import ModuleType
-from typing import Any
+_EMIT = ("EmitRequest", "Emitted", "emitter")  # defined in `toolchain.back.emit`, loaded on first use
+# (a module of this package, e.g. back.msl.clang for Prism's cache directory, loads without dataclasses)
 
 
-@dataclass
-class EmitRequest:
-    """Everything an emitter may use. `fixup` says what the target's clip space needs:
-    {"flip_y": bool, "z": None | "to_zero_one" | "to_minus_one_one"}."""
+def __getattr__(name: str):
+    if name in _EMIT:
+        from . import emit
 
-    target: Any  # toolchain.targets.Target
-    stage: str
-    spirv: bytes
-    program: dict  # the program's reflection (resources with slots, pairs, bindings so far)
-    fixup: dict
-    stage_options: dict = field(default_factory=dict)  # {"glsl": {...}, "msl": {...}} from @*_options
-    options: Any = None  # toolchain.options.CompileOptions
-
-
-@dataclass
-class Emitted:
-    code: str | bytes
-    entry: str
-    notes: list[str] = field(default_factory=list)
-
-
-def emitter(name: str) -> ModuleType:
-    """The emitter module for a profile's `emitter` name (imported on first use): a module of this
-    package, else an importable module of that name (an emitter shipped outside Prism)."""
-    try:
-        return importlib.import_module(f"{__name__}.{name}")
-    except ModuleNotFoundError as exc:
-        if exc.name != f"{__name__}.{name}":
-            raise
-    return importlib.import_module(name)
+        return getattr(emit, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

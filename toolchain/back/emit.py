@@ -1,0 +1,40 @@
+"""What the driver hands an emitter and gets back (`EmitRequest`, `Emitted`), and `emitter(name)`: the
+module of a target profile's `emitter` key (see the package docstring for the hooks it may have)."""
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+from types import ModuleType
+from typing import Any
+
+
+@dataclass
+class EmitRequest:
+    """Everything an emitter may use. `fixup` says what the target's clip space needs:
+    {"flip_y": bool, "z": None | "to_zero_one" | "to_minus_one_one"}."""
+
+    target: Any  # toolchain.targets.Target
+    stage: str
+    spirv: bytes
+    program: dict  # the program's reflection (resources with slots, pairs, bindings so far)
+    fixup: dict
+    stage_options: dict = field(default_factory=dict)  # {"glsl": {...}, "msl": {...}} from @*_options
+    options: Any = None  # toolchain.options.CompileOptions
+
+
+@dataclass
+class Emitted:
+    code: str | bytes
+    entry: str
+    notes: list[str] = field(default_factory=list)
+
+
+def emitter(name: str) -> ModuleType:
+    """The emitter module for a profile's `emitter` name (imported on first use): a module of this
+    package, else an importable module of that name (an emitter shipped outside Prism)."""
+    try:
+        return importlib.import_module(f"{__package__}.{name}")
+    except ModuleNotFoundError as exc:
+        if exc.name != f"{__package__}.{name}":
+            raise
+    return importlib.import_module(name)
