@@ -77,7 +77,8 @@ def test_a_hit_writes_the_same_bytes_without_the_native_core(project):
     assert (project / "b.d").read_text() == (project / "a.d").read_text().replace("a/manifest.json", "b/manifest.json")
     assert err.startswith("prism: cube.glsl: 1 program(s), 16 stage files (") and err.rstrip().endswith("-> b")
     heavy = {"toolchain._native", "toolchain.compiler", "toolchain.hub", "toolchain.back.msl.check",
-             "toolchain.pool", "toolchain.daemon", "toolchain.front.annotated"}
+             "toolchain.pool", "toolchain.daemon", "toolchain.front.annotated", "toolchain.targets",
+             "toolchain.back.emit"}
     assert not heavy & set(hit), sorted(heavy & set(hit))
 
 
@@ -187,7 +188,7 @@ def test_spirv_only_loads_no_other_emitter(tmp_path):
     r = subprocess.run([sys.executable, "-c", probe, str(SHADERS / "cube.glsl")], capture_output=True, text=True,
                        env=dict(os.environ, PYTHONPATH=str(ROOT)), cwd=tmp_path, timeout=120)
     assert r.returncode == 0, r.stderr
-    assert set(json.loads(r.stdout)) == {"toolchain.back", "toolchain.back.spirv"}
+    assert set(json.loads(r.stdout)) == {"toolchain.back", "toolchain.back.emit", "toolchain.back.spirv"}
 
 
 def test_the_hub_table_warmed_ahead_is_the_dialect_the_hub_parses(tmp_path):
