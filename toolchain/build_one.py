@@ -4,6 +4,8 @@ the parallel GLSL re-parse, writing, depfiles and generated structs)."""
 from __future__ import annotations
 
 import os
+import re
+import stat
 from pathlib import Path
 
 from .errors import Diagnostic, InternalError, PrismError
@@ -14,6 +16,53 @@ def compile_job(sources: list[str], options) -> object:
     from .compiler import compile_source
 
     return compile_source(sources, options)
+
+
+_VERSION = re.compile(rb"^[ \t]*#[ \t]*version[ \t]+(\d+)", re.M)
+
+
+def hub_dialect(sources: list[str]) -> int | None:
+    """The GLSL version glslang will parse the hub stages of `sources` at (a guess from the first file:
+    annotated and GL-style sources become `#version 450`, a Vulkan stage file keeps a higher version;
+    None for WGSL, which naga reads). A wrong guess costs only a table built for nothing."""
+    first = sources[0]
+    if first.lower().endswith(".wgsl"):
+        return None
+    try:  # never blocks: a FIFO or a device is not read (the front end refuses it with a located error)
+        fd = os.open(first, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+    except (OSError, ValueError):
+        return None
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            return None
+        m = _VERSION.search(os.read(fd, 1 << 16))
+    except OSError:
+        return None
+    finally:
+        os.close(fd)
+    return max(450, int(m.group(1))) if m and first.lower().endswith(_STAGE_FILES) else 450
+
+
+_STAGE_FILES = (".vert", ".frag", ".comp", ".geom")
+
+
+def isolated_compile_job(sources: list[str], options) -> object:
+    """`compile_job` in a fresh worker: glslang builds the hub's built-in table on a thread (the GIL
+    released) while Python imports the compiler, so the two overlap."""
+    import threading
+
+    version = hub_dialect(sources)
+    if version is not None:
+        from ._native_loader import warm_glslang
+
+        def warm() -> None:
+            try:
+                warm_glslang(version, vulkan=True)
+            except BaseException:  # noqa: BLE001 - only a head start: the compile itself reports any failure
+                pass
+
+        threading.Thread(target=warm, daemon=True).start()
+    return compile_job(sources, options)
 
 
 def compile_bundle(sources: list[str], options, *, isolate: bool = False):
@@ -30,7 +79,7 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False):
     checker = Checker(targets_mod.resolve(options.targets))
     try:
         deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
-        result = next(run_jobs(compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
+        result = next(run_jobs(isolated_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
                                describe=lambda key: ", ".join(key)))
         if result.status == "ok":
             checker.check(result.value, sources[0])
@@ -60,7 +109,7 @@ def depfile_text(target: str, dependencies) -> str:
     return " \\\n".join(lines) + "\n"
 
 
-def write_depfile(path: str, out_dir: str, bundle, *, target: str | None = None) -> None:
+def write_depfile(path: str, out_dir: str, dependencies, *, target: str | None = None) -> None:
     """Make-format depfile: OUT/manifest.json (the target, spelled as `out_dir` was given, which is
     how a build.ninja / CMake OUTPUT names it; `target` for a single output file) depends on the source
     and everything it includes. Dependencies are absolute paths (Ninja, Make and CMake's DEPFILE all
@@ -68,8 +117,7 @@ def write_depfile(path: str, out_dir: str, bundle, *, target: str | None = None)
     from .atomic import write_file_atomic
 
     target = target or os.path.join(out_dir, "manifest.json")
-    deps = [os.path.abspath(d) for d in bundle.dependencies]
-    write_file_atomic(path, depfile_text(target, deps))
+    write_file_atomic(path, depfile_text(target, [os.path.abspath(d) for d in dependencies]))
 
 
 def output_files(bundle, codegen=None) -> dict[str, bytes]:
@@ -127,29 +175,31 @@ def check_outputs(out_dir: str, depfile: str | None, *, single_file: bool = Fals
 
 
 def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | None = None,
-                   isolate: bool = False, codegen=None) -> str:
+                   isolate: bool = False, codegen=None, cache: tuple[str, str] | None = None) -> str:
     """Compile and write atomically; returns a one-line summary. `codegen`: kinds of uniform-struct
-    code to add ("python" -> OUT/MODULE_uniforms.py, "c" -> OUT/MODULE_uniforms.h)."""
+    code to add ("python" -> OUT/MODULE_uniforms.py, "c" -> OUT/MODULE_uniforms.h). `cache`: (directory,
+    input key) of the result cache (`toolchain.build.compile_cache`): the outputs are stored there."""
+    from .build.compile_cache import summary_line
+
     check_outputs(out_dir, depfile)
     bundle = compile_bundle(sources, options, isolate=isolate)
-    if getattr(options, "msl_check", False):
+    if getattr(options, "msl_check", False) and any("msl" in p.outputs for p in bundle.programs.values()):
         from .back.msl.check import check_bundle
         check_bundle(bundle)
-    files = codegen_files(bundle, codegen) if codegen else None
+    files = output_files(bundle, codegen)
     try:
-        if files:
-            write_files(out_dir, {**bundle.files(), **files})
-        else:
-            bundle.write(out_dir)
+        write_files(out_dir, files)
         if depfile:
-            write_depfile(depfile, out_dir, bundle)
+            write_depfile(depfile, out_dir, bundle.dependencies)
     except OSError as exc:
         raise PrismError(Diagnostic(str(out_dir), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
+    if cache:
+        from .build import compile_cache
+
+        compile_cache.store(compile_cache.Cache(Path(cache[0])), cache[1], bundle, files)
     n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
-    targets = sorted({t for p in bundle.programs.values() for t in p.outputs})
-    warned = "".join(f"{w}\n" for w in bundle.warnings)  # located warnings first (gl_PointSize dropped, ...)
-    return warned + f"prism: {bundle.source}: {len(bundle.programs)} program(s), {n_files} stage files " \
-           f"({', '.join(targets)}) -> {Path(out_dir)}"
+    targets = {t for p in bundle.programs.values() for t in p.outputs}
+    return summary_line(bundle.source, len(bundle.programs), n_files, targets, out_dir, bundle.warnings)
 
 
 def compile_to_file(sources: list[str], out_file: str, options, *, depfile: str | None = None,
@@ -174,7 +224,7 @@ def compile_to_file(sources: list[str], out_file: str, options, *, depfile: str 
     try:
         write_file_atomic(out_file, out.code)
         if depfile:
-            write_depfile(depfile, out_file, bundle, target=out_file)
+            write_depfile(depfile, out_file, bundle.dependencies, target=out_file)
     except OSError as exc:
         raise PrismError(Diagnostic(str(out_file), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
     return f"prism: {bundle.source}: {out.stage} stage ({out.target}, entry point {out.entry}) -> {out_file}"

@@ -186,21 +186,49 @@ def _ensure_user_dir() -> bool:
 
 # ---- server ---------------------------------------------------------------------------------------
 
+_WARM_SOURCE = """@vs vs
+layout(binding=0) uniform vs_params { mat4 mvp; };
+in vec4 position;
+in vec2 uv0;
+out vec2 uv;
+void main() { gl_Position = mvp * position; uv = uv0; }
+@end
+@fs fs
+layout(binding=0) uniform texture2D tex;
+layout(binding=0) uniform sampler smp;
+in vec2 uv;
+out vec4 frag;
+void main() { frag = texture(sampler2D(tex, smp), uv); }
+@end
+@program warm vs fs
+"""
+
+
 def _warm() -> None:
-    """Load everything a compile touches and build every glslang table a compile needs."""
+    """Load everything a compile touches and build every glslang table a compile needs: the tables
+    one by one, then one whole compile of a small program to every default target (what a request's
+    fork would otherwise import and set up again each time: descriptors, the MSL check, writing)."""
     from . import compiler, pipeline  # noqa: F401
     from . import targets as targets_mod
-    from ._native_loader import native
+    from ._native_loader import warm_glslang
     from .back import emitter, spirv_cross_glsl
 
-    n = native()
-    for stage in ("vertex", "fragment"):
-        n.glsl_to_spirv("#version 450\nvoid main() {}\n", stage)
+    warm_glslang(450, vulkan=True)
+    warm_glslang(hlsl=True)  # the HLSL targets re-parse their output: else every request's fork builds it
     for t in targets_mod.all_targets().values():
         emitter(t.emitter)
         if t.emitter == "spirv_cross_glsl":
-            version, es = spirv_cross_glsl.dialect(t)
-            n.glsl_check(f"#version {version}{' es' if es else ''}\nvoid main() {{}}\n", "vertex")
+            warm_glslang(*spirv_cross_glsl.dialect(t))
+    from .build_one import compile_to_dir
+    from .options import CompileOptions
+
+    with tempfile.TemporaryDirectory(prefix="prism-warm-") as tmp:
+        src = Path(tmp) / "warm.glsl"
+        src.write_text(_WARM_SOURCE)
+        try:
+            compile_to_dir([str(src)], str(Path(tmp) / "out"), CompileOptions())
+        except Exception:  # noqa: BLE001 - only a warm-up: a request reports its own failures
+            pass
 
 
 def _handle(request: dict) -> dict:
@@ -217,15 +245,19 @@ def _handle(request: dict) -> dict:
         os.umask(request["umask"] & 0o777)
     os.chdir(request["cwd"])
     try:
+        cache = request.get("cache")  # the client's result cache: (directory, input key)
+        ok = isinstance(cache, list) and len(cache) == 2 and all(isinstance(c, str) for c in cache) \
+            and os.path.isabs(cache[0]) and cache[1].isalnum()
         if request.get("single_file"):
             summary = compile_to_file(request["sources"], request["out"], CompileOptions(**request["options"]),
                                       depfile=request.get("depfile"))
         else:
             summary = compile_to_dir(request["sources"], request["out"], CompileOptions(**request["options"]),
-                                     depfile=request.get("depfile"), codegen=request.get("codegen"))
+                                     depfile=request.get("depfile"), codegen=request.get("codegen"),
+                                     cache=tuple(cache) if ok else None)
         return {"status": "ok", "summary": summary}
     except PrismError as exc:
-        return {"status": "error", "diagnostics": [d.__dict__ for d in exc.diagnostics]}
+        return {"status": "error", "diagnostics": [d.as_dict() for d in exc.diagnostics]}
 
 
 def _child(conn: socket.socket, done_w: int, crumb, server: int) -> None:

@@ -4,13 +4,12 @@ renderers, thresholds). Adding a target is a new profile plus, if needed, a new 
 """
 from __future__ import annotations
 
-import os
-import tomllib
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
 from .errors import Diagnostic, PrismError, did_you_mean
+from .identity import targets_dir  # noqa: F401 - where the profiles live (defined there, used here)
 
 
 STAGE_ABBREVIATIONS = {"vertex": "vert", "fragment": "frag", "compute": "comp", "geometry": "geom"}  # as glslc's suffixes
@@ -49,14 +48,12 @@ class Target:
         return "PRISM_" + self.name.upper().replace("-", "_")
 
 
-def targets_dir() -> Path:
-    """Where the profiles live: $PRISM_TARGETS_DIR, else `targets/` beside the package."""
-    env = os.environ.get("PRISM_TARGETS_DIR")
-    return Path(env) if env else Path(__file__).resolve().parent.parent / "targets"
 
 
 @lru_cache(maxsize=4)
 def _load(directory: str) -> dict[str, Target]:
+    import tomllib
+
     out = {}
     for path in sorted(Path(directory).glob("*.toml")):
         data = tomllib.loads(path.read_text(encoding="utf-8"))

@@ -21,11 +21,11 @@ def _checker(conn, dialects: list[tuple[int, bool]], parent: int) -> None:
 
     harden_worker(parent)  # dies with `prism compile`, does not hold its stdout
     faulthandler.disable()
-    from .._native_loader import native
+    from .._native_loader import native, warm_glslang
 
     n = native()
     for version, es in dialects:  # warm: build each dialect's built-in symbol table now
-        n.glsl_check(f"#version {version}{' es' if es else ''}\nvoid main() {{}}\n", "vertex")
+        warm_glslang(version, es)
     try:
         items = conn.recv()
     except EOFError:
@@ -37,9 +37,13 @@ class Checker:
     """A forked checker process for the GLSL dialects of `targets` (Target profiles)."""
 
     def __init__(self, targets):
-        from . import spirv_cross_glsl
+        gl = [t for t in targets if t.emitter == "spirv_cross_glsl"]
+        if gl:  # (the emitter's module only when a GL target is asked for)
+            from . import spirv_cross_glsl
 
-        self.dialects = sorted({spirv_cross_glsl.dialect(t) for t in targets if t.emitter == "spirv_cross_glsl"})
+            self.dialects = sorted({spirv_cross_glsl.dialect(t) for t in gl})
+        else:
+            self.dialects = []
         self.proc = None
         self.sent = False
         if self.dialects:

@@ -96,6 +96,8 @@ def register(sub) -> None:
     p.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     p.add_argument("--no-daemon", action="store_true",
                    help="compile in this process only; start no warm compile server (also PRISM_NO_DAEMON=1)")
+    p.add_argument("--no-cache", action="store_true",
+                   help="compile even when the result cache holds this compile's outputs (also PRISM_NO_CACHE=1)")
     p.set_defaults(run=run)
 
 
@@ -192,8 +194,6 @@ def read_stdin() -> str:
 def run(args: argparse.Namespace) -> int:
     import os
 
-    from .. import daemon
-
     targets, vulkan_version, spirv_version = resolve_target_env(args)
     options = dict(targets=targets, optimize=args.optimize,
                    defines=parse_defines(args.defines), include_dirs=args.include_dirs,
@@ -222,14 +222,27 @@ def run(args: argparse.Namespace) -> int:
             raise _bad(f"--codegen writes files beside an artifact directory: give -o a directory, not {out}")
     depfile = depfile_path(args, out)
     codegen = [k.strip() for k in args.codegen.split(",") if k.strip()] if args.codegen else None
+    cached = None  # (directory, input key) of the result cache
+    from ..build import compile_cache
+
+    # an unchanged compile: its outputs from the cache (not for standard input or a single output file)
+    if compile_cache.enabled() and not args.no_cache and not single and "stdin" not in options:
+        cached, pack = compile_cache.find(sources, options, codegen)
+        if pack is not None:
+            summary = compile_cache.restore(pack, out, depfile)
+            if not args.quiet:
+                print(summary, file=sys.stderr)
+            return 0
+    from .. import daemon
+
     use_daemon = daemon.enabled() and not args.no_daemon
     answer = daemon.request_compile({"sources": sources, "out": out, "options": options, "depfile": depfile,
                                      "codegen": codegen, "single_file": bool(single), "cwd": os.getcwd(),
-                                     "umask": daemon.current_umask()}) if use_daemon else None
+                                     "umask": daemon.current_umask(), "cache": cached}) if use_daemon else None
     if answer is None:  # no warm server: compile here (isolated), then leave one for the next call
         from ..cli import ensure_site
 
-        ensure_site()
+        ensure_site()  # an emitter may be a module installed outside Prism
         from ..build_one import compile_to_dir, compile_to_file
         from ..options import CompileOptions
 
@@ -237,7 +250,7 @@ def run(args: argparse.Namespace) -> int:
             summary = compile_to_file(sources, out, CompileOptions(**options), depfile=depfile, isolate=True)
         else:
             summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=depfile, isolate=True,
-                                     codegen=codegen)
+                                     codegen=codegen, cache=cached)
         if use_daemon:
             daemon.spawn()
     elif answer["status"] == "ok":
