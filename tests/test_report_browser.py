@@ -134,7 +134,13 @@ def test_every_kind_of_cell_is_told_apart(run):
 
     from toolchain.matrix.report_json import SCHEMA_FILE
 
-    jsonschema.validate(json.loads((report / "matrix.json").read_text()), json.loads(SCHEMA_FILE.read_text()))
+    schema = json.loads(SCHEMA_FILE.read_text())
+    jsonschema.validate(json.loads((report / "matrix.json").read_text()), schema)
+    cell_schema = schema["properties"]["cells"]["items"]["properties"]
+    assert cell_schema["kind"]["enum"] == list(KINDS)  # the schema names the same kinds, in the same order
+    from toolchain.matrix.model import NOT_DRAWN
+
+    assert cell_schema["not_drawn"]["enum"] == [*NOT_DRAWN, None]
 
 
 def test_judging_reports_progress(run):
