@@ -34,6 +34,8 @@ class MatrixCell:
     pipeline_ms: float = 0.0
     frame_ms: float = 0.0
     render_wall_ms: float = 0.0
+    start_ms: float = 0.0             # the worker's start-up (spawn to ready), on its first request only
+    render_pid: int = 0               # the worker process that drew the cell (0: none)
     golden_metrics: dict | None = None
     cross_metrics: dict | None = None
     cross_reference: str | None = None  # key of the consensus cell

@@ -4,7 +4,9 @@ Cells are planned in units of shader × target × renderer (a unit's frames shar
 `--shard i/n` takes every n-th unit of the sorted unit list, starting at the i-th, so the shards of
 one n are disjoint and together are the whole matrix. Each source compiles once with all the
 targets it needs (a failing compile is retried per target to find the failing ones); each renderer
-draws each shader in its own worker process, so a driver crash or hang costs only those cells.
+gets shader after shader on long-lived worker processes (at most one per renderer per job slot,
+`toolchain.render.runner.RendererPool`), one request per target: a driver crash or hang costs only
+that request's cells, and the next request gets a fresh process.
 """
 from __future__ import annotations
 
@@ -188,15 +190,18 @@ def compile_all(pl: Plan, out_dir: Path, jobs: int, progress: Progress) -> dict:
 
 
 # --------------------------------------------------------------------------- render
-def _render_task(renderer: str, shader: Shader, targets: list[str], compiled: dict, images_dir: Path,
+def _render_task(pool, renderer: str, shader: Shader, targets: list[str], compiled: dict, images_dir: Path,
                  timeout: float) -> list[tuple[str, dict]]:
-    from ..render.runner import run_renderer
-
-    reqs = [{"op": "draw", "artifacts": compiled[t]["artifacts"], "program": shader.program, "target": t,
-             "scene": str(shader.scene), "frames": shader.frames, "out_dir": str(images_dir)} for t in targets]
-    res = run_renderer(renderer, {"op": "batch", "requests": reqs}, timeout=timeout * len(reqs))
-    per = res.get("results") if res.get("status") == "ok" else [res] * len(reqs)
-    return list(zip(targets, per))
+    """One shader's targets on one borrowed long-lived worker of `renderer`, one request each (a
+    crash costs that target's cells; the next request gets a fresh process)."""
+    out = []
+    with pool.process(renderer) as worker:
+        for t in targets:
+            req = {"op": "draw", "renderer": renderer, "artifacts": compiled[t]["artifacts"],
+                   "program": shader.program, "target": t, "scene": str(shader.scene), "frames": shader.frames,
+                   "out_dir": str(images_dir)}
+            out.append((t, worker.request(req, timeout=timeout)))
+    return out
 
 
 def _failure(res: dict) -> tuple[str, list[str]]:
@@ -280,15 +285,19 @@ def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progr
             for k, ts in tasks.items()}
     todo = {k: ts for k, ts in todo.items() if ts and pl.shaders[k[1]].frames}
     compare = Comparer()
-    # The slowest renderer first, so the other worker fills in meanwhile.
-    order = sorted(todo, key=lambda k: (k[0] != "wgpu", k[1], k[0]))
-    with ThreadPoolExecutor(max(1, opts.jobs)) as ex:
+    from ..render.runner import RendererPool
+
+    # Each job slot (thread) borrows one long-lived worker per renderer and feeds it shader after
+    # shader: at most --jobs processes per renderer, start-up paid once per process.
+    order = sorted(todo, key=lambda k: (k[1], k[0]))
+    with RendererPool() as pool, ThreadPoolExecutor(max(1, opts.jobs)) as ex:
         futures = {}
         for r, s in order:
             sh = pl.shaders[s]
             images_dir = out / "images" / s / sh.program
             images_dir.mkdir(parents=True, exist_ok=True)
-            futures[ex.submit(_render_task, r, sh, todo[(r, s)], compiled[s], images_dir, opts.timeout)] = (r, s)
+            futures[ex.submit(_render_task, pool, r, sh, todo[(r, s)], compiled[s], images_dir,
+                              opts.timeout)] = (r, s)
         for fut in as_completed(futures):
             r, s = futures[fut]
             sh = pl.shaders[s]
@@ -311,6 +320,9 @@ def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progr
                     x.pipeline_ms = float(timings.get("pipeline_ms", 0.0))
                     x.frame_ms = float(frames_ms[i]) if i < len(frames_ms) else 0.0
                     x.render_wall_ms = float(res.get("worker_ms", 0.0))
+                    proc = res.get("process") or {}
+                    x.render_pid = int(proc.get("pid", 0))
+                    x.start_ms = float(proc.get("start_ms", 0.0)) if proc.get("request") == 0 else 0.0
                     if res.get("status") != "ok":
                         x.render_status, x.reasons["render"] = _failure(res)
                     else:

@@ -1,7 +1,7 @@
 """Render validation: draw a program from every target on every renderer and diff the images.
 
     artifacts (compiled, with descriptors) + scene
-      -> one worker process per (renderer, target), all frames        (toolchain.render.runner)
+      -> one long-lived worker per renderer, one request per target   (toolchain.render.runner)
       -> golden tier: the same renderer against its golden image      (exact or ±1/255)
       -> cross tier: every cell against the frame's consensus image   (tolerant: FLIP, CTS compare)
       -> cells with status, metrics and timings; heatmaps for failures
@@ -43,7 +43,9 @@ class Cell:
     init_ms: float = 0.0
     pipeline_ms: float = 0.0
     frame_ms: float = 0.0
-    start_ms: float = 0.0  # start-up of what the worker process shares (the browser), 0 for none
+    start_ms: float = 0.0  # the worker process's start-up (spawn to ready: imports, prepare()) if this
+    #                        cell's request was the process's first, else 0
+    pid: int = 0            # the worker process that drew it
 
     @property
     def name(self) -> str:
@@ -145,26 +147,26 @@ def validate(source: str | list[str], *, renderers: list[str] | None = None, sce
     keep = out_dir is not None
     work = Path(out_dir).resolve() if keep else Path(tempfile.mkdtemp(prefix="prism-validate-"))
     work.mkdir(parents=True, exist_ok=True)
-    prestarted = _prestart(source, renderers, targets)
-    try:
-        return _validate(source, work, keep, renderers=renderers, scene=scene, frames=frames,
-                         update_golden=update_golden, golden_dir=golden_dir, targets=targets, jobs=jobs,
-                         timeout=timeout, prestarted=prestarted)
-    except BaseException:
-        if not keep:
-            shutil.rmtree(work, ignore_errors=True)
-        raise
-    finally:
-        for started in prestarted.values():  # any the run did not use (compile failed, nothing to draw)
-            started.cancel()
+    from .runner import RendererPool
+
+    with RendererPool() as pool:
+        _prestart(pool, source, renderers, targets)
+        try:
+            return _validate(source, work, keep, renderers=renderers, scene=scene, frames=frames,
+                             update_golden=update_golden, golden_dir=golden_dir, targets=targets, jobs=jobs,
+                             timeout=timeout, pool=pool)
+        except BaseException:
+            if not keep:
+                shutil.rmtree(work, ignore_errors=True)
+            raise
 
 
-def _prestart(source: str, renderers, targets) -> dict:
-    """Worker processes whose renderer has a slow set-up (a backend `prepare()`: the browser launch),
-    started now so that it overlaps the compile; keyed by the registry's `process`. Only for renderers
-    that will get a cell: a known name drawing a target this run compiles (or the artifacts hold)."""
+def _prestart(pool, source: str, renderers, targets) -> None:
+    """Worker processes whose renderer has a slow set-up (a backend `prepare()`: the browser launch,
+    wgpu's library load), started now so that it overlaps the compile; one per registry `process`.
+    Only for renderers that will get a cell: a known name drawing a target this run compiles (or the
+    artifacts hold)."""
     from . import registry
-    from .runner import start_renderer
 
     if targets:
         wanted = set(targets)
@@ -173,26 +175,25 @@ def _prestart(source: str, renderers, targets) -> dict:
         try:
             progs = json.loads((Path(source) / "manifest.json").read_text()).get("programs", {})
         except ValueError:
-            return {}
+            return
         wanted = {t for p in progs.values() for t in p.get("targets", {})}
     else:
         from ..targets import default_targets
         wanted = set(default_targets())
     known = registry.renderers()
-    out = {}
+    started = set()
     for r in renderers or known:
         info = known.get(r)
-        if info is None or info.process in out or not wanted & set(info.targets) or not info.prepares:
+        if info is None or info.process in started or not wanted & set(info.targets) or not info.prepares:
             continue
-        out[info.process] = start_renderer(r, prepare=True)
-    return out
+        started.add(info.process)
+        pool.prestart(r)
 
 
 def _validate(source: str, work: Path, keep: bool, *, renderers, scene, frames, update_golden, golden_dir,
-              targets, jobs, timeout, prestarted: dict) -> Report:
+              targets, jobs, timeout, pool) -> Report:
     from . import judge, registry
     from .compare import heatmap, read_png
-    from .runner import start_renderer
     from .scene import load_scene
 
     compare = judge.Comparer()
@@ -235,19 +236,20 @@ def _validate(source: str, work: Path, keep: bool, *, renderers, scene, frames, 
         by_process.setdefault(known_info[r].process, []).append((r, t))
 
     def run(proc: str):
-        """All targets of the renderers sharing one worker process (usually one renderer; the
-        browser renderers share one Chromium) in one batch."""
-        cells = by_process[proc]
-        reqs = [{"op": "draw", "renderer": r, "artifacts": str(art), "program": program, "target": t,
-                 "scene": scene_file, "frames": frame_list, "out_dir": str(images_dir)} for r, t in cells]
-        worker = prestarted.pop(proc, None) or start_renderer(cells[0][0])
-        res = worker.finish({"op": "batch", "requests": reqs}, timeout=timeout * len(reqs))
-        per_target = res.get("results") if res.get("status") == "ok" else [res] * len(reqs)
-        return list(zip(cells, per_target))
+        """The cells of the renderers sharing one worker process (usually one renderer; the browser
+        renderers share one Chromium), one request per target on one long-lived worker: a crash
+        costs its own target's cells, the next target gets a fresh process."""
+        out = []
+        with pool.process(by_process[proc][0][0]) as worker:
+            for r, t in by_process[proc]:
+                req = {"op": "draw", "renderer": r, "artifacts": str(art), "program": program, "target": t,
+                       "scene": scene_file, "frames": frame_list, "out_dir": str(images_dir)}
+                out.append(((r, t), worker.request(req, timeout=timeout)))
+        return out
 
     # The slowest processes first (browser start, wgpu's pipeline compile), so the others fill the
     # second worker meanwhile.
-    slow = {info.process for info in known_info.values() if info.prepares} | {"wgpu"}
+    slow = {info.process for info in known_info.values() if info.prepares}
     order = sorted(by_process, key=lambda p: (p not in slow, p))
     with ThreadPoolExecutor(max(1, jobs)) as ex:
         results = [item for group in ex.map(run, order) for item in group]
@@ -261,7 +263,8 @@ def _validate(source: str, work: Path, keep: bool, *, renderers, scene, frames, 
                         init_ms=float(timings.get("init_ms", 0.0)), pipeline_ms=float(timings.get("pipeline_ms", 0.0)))
             frames_ms = timings.get("frames_ms") or []
             cell.frame_ms = float(frames_ms[i]) if i < len(frames_ms) else 0.0
-            cell.start_ms = float(res.get("browser_start_ms", 0.0))
+            cell.start_ms = _start_ms(res)
+            cell.pid = int((res.get("process") or {}).get("pid", 0))
             if status != "ok":
                 cell.status = status if status in ("crash", "timeout", "unavailable") else "error"
                 cell.reasons.append(res.get("message", status).strip().splitlines()[-1] if res.get("message") else status)
@@ -340,6 +343,13 @@ def _validate(source: str, work: Path, keep: bool, *, renderers, scene, frames, 
     if keep:
         (work / "report.json").write_text(json.dumps(report.to_dict(), indent=2) + "\n")
     return report
+
+
+def _start_ms(res: dict) -> float:
+    """The process start-up a result paid: its worker's spawn-to-ready time on the worker's first
+    request (0 for later requests, which found it running); a shared browser's launch as well."""
+    proc = res.get("process") or {}
+    return float(proc.get("start_ms", 0.0)) if proc.get("request") == 0 else 0.0
 
 
 def format_table(report: Report) -> str:

@@ -1,14 +1,20 @@
-"""Renderer worker: `python -m toolchain.render.worker NAME` — one request in, one result out.
+"""Renderer worker: `python -m toolchain.render.worker NAME` — requests in, one result each out.
 
-Reads a JSON request on stdin, imports the backend module `toolchain.render.backends.NAME` (or
-`NAME.py` from a directory in the os.pathsep-separated env var PRISM_RENDER_BACKENDS_EXTRA, used
-by tests for fake backends), calls `render(request)` and writes one JSON object to stdout (with
-PRISM_RENDER_PREPARE=1 it first calls the backend's optional `prepare()`, before reading stdin):
-`{"status": "ok", ...result}`, `{"status": "unavailable", "message": ...}` (no such backend, or it
-raised RendererUnavailable) or `{"status": "error", "message": ..., "traceback": ...}` (a Python
-exception). Native code that prints to stdout cannot corrupt the result: fd 1 is redirected to
-stderr for the duration and the JSON goes to a private duplicate of the original stdout.
-Images are written by the backend to the paths / directory named in the request.
+A long-lived process: it imports the backend module `toolchain.render.backends.NAME` (or `NAME.py`
+from a directory in the os.pathsep-separated env var PRISM_RENDER_BACKENDS_EXTRA, used by tests for
+fake backends), calls its optional `prepare()` (load the libraries, launch the browser: the process's
+start-up, paid once), then reads one JSON request per line on stdin until end of input, calls
+`render(request)` for each (the request's `renderer` when it names another renderer sharing this
+process) and writes one JSON object per line to stdout: `{"status": "ok", ...result}`,
+`{"status": "unavailable", "message": ...}` (no such backend, or it raised RendererUnavailable) or
+`{"status": "error", "message": ..., "traceback": ...}` (a Python exception). Every result carries
+`process`: `{"pid", "request" (0 for the process's first), "start_ms" (spawn to ready: Python start,
+imports, prepare(); measured from PRISM_RENDER_SPAWNED, the parent's CLOCK_MONOTONIC at spawn)}`.
+Backends keep their context/device between requests (`backends.serve`). Native code that prints to
+stdout cannot corrupt the results: fd 1 is redirected to stderr and the JSON goes to a private
+duplicate of the original stdout. Images are written by the backend to the paths / directory named
+in the request. A crash or hang costs the request being drawn; the parent (`runner.py`) kills the
+process group and starts a fresh process for the next request.
 """
 from __future__ import annotations
 
@@ -20,7 +26,7 @@ import traceback
 from pathlib import Path
 
 FAULT_ENV = "PRISM_FAULT_INJECT"  # "RENDERER:abort" or "RENDERER:hang"
-PREPARE_ENV = "PRISM_RENDER_PREPARE"  # "1": call the backend's prepare() before reading the request
+SPAWNED_ENV = "PRISM_RENDER_SPAWNED"  # the parent's time.monotonic() when it started this process
 
 
 def load_backend(name: str):
@@ -65,31 +71,43 @@ def handle(name: str, request: dict) -> dict:
 
 
 def main(argv: list[str]) -> int:
-    # keep the real stdout for the result; anything else written to fd 1 goes to stderr
+    # keep the real stdout for the results; anything else written to fd 1 goes to stderr
     result_fd = os.dup(1)
     os.dup2(2, 1)
     sys.stdout = sys.stderr
-    if len(argv) == 1 and os.environ.get(PREPARE_ENV) == "1":
-        _prepare(argv[0])
     with os.fdopen(result_fd, "w") as result:
         if len(argv) != 1:
-            out = {"status": "error", "message": "usage: python -m toolchain.render.worker NAME < request.json"}
-        else:
+            out = {"status": "error", "message": "usage: python -m toolchain.render.worker NAME < requests.jsonl"}
+            result.write(json.dumps(out) + "\n")
+            return 2
+        name = argv[0]
+        _prepare(name)
+        try:
+            spawned = float(os.environ.get(SPAWNED_ENV, ""))
+        except ValueError:
+            spawned = time.monotonic()
+        process = {"pid": os.getpid(), "request": 0, "start_ms": round((time.monotonic() - spawned) * 1000.0, 3)}
+        for line in sys.stdin:
+            if not line.strip():
+                continue
             try:
-                request = json.loads(sys.stdin.read() or "{}")
+                request = json.loads(line)
                 if not isinstance(request, dict):
                     raise ValueError("the request must be a JSON object")
             except ValueError as e:
-                out = {"status": "error", "renderer": argv[0], "message": f"bad request: {e}"}
+                out = {"status": "error", "renderer": name, "message": f"bad request: {e}"}
             else:
-                out = handle(argv[0], request)
-        result.write(json.dumps(out, default=_json_default) + "\n")
-        result.flush()
+                out = handle(str(request.get("renderer") or name), request)
+            out["process"] = dict(process)
+            process["request"] += 1
+            result.write(json.dumps(out, default=_json_default) + "\n")
+            result.flush()
     return 0
 
 
 def _prepare(name: str) -> None:
-    """Set the renderer up before its request arrives (started ahead by `runner.start_renderer`).
+    """Set the renderer up before its first request arrives (the backend's optional `prepare()`:
+    import its libraries, launch the browser), so that it is paid once, as the process's start-up.
     Failures are left for the request to report (it sets up again and meets the same error)."""
     if os.environ.get(FAULT_ENV, "").startswith(f"{name}:"):
         return

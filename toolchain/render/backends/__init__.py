@@ -5,6 +5,8 @@ Renderer protocol — every backend module exposes:
 - `NAME: str` — the renderer name: the module name with `_` spelled `-` (`toolchain.render.registry`
   finds every module here; the targets it draws are named by the target profiles' `renderers` key,
   plus an optional `TARGETS` tuple of its own; optional `ORDER` places it in listings).
+- `prepare()` (optional) — what the worker does once at its start, before the first request: load the
+  renderer's libraries, launch the browser (reported as the process's start-up, not as a scene's init).
 - `probe() -> dict` — create a context/device and describe it:
   `{"renderer", "device", "driver", "api_version", "init_ms"}`; raises `RendererUnavailable`
   ("renderer X unavailable: install Y") when its library or a suitable device is missing.
@@ -21,6 +23,7 @@ backend module never fails; a missing dependency surfaces as `RendererUnavailabl
 """
 from __future__ import annotations
 
+import atexit
 import os
 import time
 from pathlib import Path
@@ -69,22 +72,56 @@ def use_lavapipe_icd() -> str | None:
     return icd
 
 
+_CONTEXTS: dict[str, tuple[object, object]] = {}  # backend NAME -> (module, context) kept by this process
+
+
 def serve(request: dict, backend) -> dict:
-    """The request handling every backend shares: create the context (timed), run the op, always
-    release it. `backend` is the module: `NAME`, `_create_context()`, `_release(ctx)`,
-    `_info(ctx, init_ms)` and one `_op_NAME(ctx, request, init_ms)` per op besides "probe"."""
+    """The request handling every backend shares: get the context, run the op. `backend` is the
+    module: `NAME`, `_create_context()`, `_release(ctx)`, `_info(ctx, init_ms)`, one
+    `_op_NAME(ctx, request, init_ms)` per op besides "probe", and optionally `_end_request(ctx)`
+    (free what one request created, e.g. Vulkan objects; the device stays).
+
+    The context is created on the process's first request (timed: `init_ms`) and kept for the next
+    requests of this long-lived worker (`init_ms` ~0, `context_reused` true); a request that raises
+    drops it (released, created afresh next time), so one bad scene cannot poison the next. Kept
+    contexts are released when the process exits."""
     op = request.get("op", "probe")
     handler = None if op == "probe" else getattr(backend, f"_op_{op}", None)
     if op != "probe" and handler is None:
         ops = ["probe"] + sorted(n[4:] for n in dir(backend) if n.startswith("_op_"))
         raise ValueError(f"renderer {backend.NAME}: unsupported op {op!r} (supported: {', '.join(ops)})")
     t0 = time.perf_counter()
-    ctx = backend._create_context()
+    kept = _CONTEXTS.get(backend.NAME)
+    reused = kept is not None and kept[0] is backend
+    if reused:
+        ctx = kept[1]
+    else:
+        ctx = backend._create_context()
+        if not _CONTEXTS:
+            atexit.register(_release_all)
+        _CONTEXTS[backend.NAME] = (backend, ctx)
     init_ms = (time.perf_counter() - t0) * 1000.0
     try:
-        return backend._info(ctx, init_ms) if handler is None else handler(ctx, request, init_ms)
-    finally:
-        backend._release(ctx)
+        out = backend._info(ctx, init_ms) if handler is None else handler(ctx, request, init_ms)
+        if hasattr(backend, "_end_request"):
+            backend._end_request(ctx)
+    except BaseException:
+        _CONTEXTS.pop(backend.NAME, None)
+        try:
+            backend._release(ctx)
+        except Exception:  # noqa: BLE001 — the request's own error is the one to report
+            pass
+        raise
+    return {**out, "context_reused": reused}
+
+
+def _release_all() -> None:
+    while _CONTEXTS:
+        _name, (backend, ctx) = _CONTEXTS.popitem()
+        try:
+            backend._release(ctx)
+        except Exception:  # noqa: BLE001 — exiting anyway
+            pass
 
 
 def clear_op(backend, ctx, request: dict, init_ms: float, clear_image) -> dict:

@@ -94,11 +94,16 @@ class VkContext:
         vk.vkDestroyFence(self.device, fence, None)
         vk.vkFreeCommandBuffers(self.device, self.command_pool, 1, [cmd])
 
-    def destroy(self) -> None:
-        vk = self.vk
+    def free_objects(self) -> None:
+        """Destroy what the requests so far created (targets, buffers, pipelines): the device stays."""
+        self.vk.vkDeviceWaitIdle(self.device)
         for fn, obj in reversed(self._destroy):
             fn(self.device, obj, None)
         self._destroy.clear()
+
+    def destroy(self) -> None:
+        vk = self.vk
+        self.free_objects()
         vk.vkDestroyCommandPool(self.device, self.command_pool, None)
         vk.vkDestroyDevice(self.device, None)
         vk.vkDestroyInstance(self.instance, None)
@@ -245,8 +250,12 @@ def readback(ctx: VkContext, target: Target, texel_bytes: int = 4) -> np.ndarray
 
 
 def release(ctx: VkContext) -> None:
-    ctx.vk.vkDeviceWaitIdle(ctx.device)
     ctx.destroy()
+
+
+def end_request(ctx: VkContext) -> None:
+    """After each request of a long-lived worker: free that request's objects, keep the device."""
+    ctx.free_objects()
 
 
 def clear_image(ctx: VkContext, w: int, h: int, clear) -> np.ndarray:

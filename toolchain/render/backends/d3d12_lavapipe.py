@@ -51,6 +51,9 @@ def _release(ctx: VkContext) -> None:
     _vulkan.release(ctx)
 
 
+_end_request = _vulkan.end_request
+
+
 def probe() -> dict:
     return render({"op": "probe"})
 

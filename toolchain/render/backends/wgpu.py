@@ -14,8 +14,10 @@ annotations` plus absolute imports mean `import wgpu` below is the wgpu-py packa
 from __future__ import annotations
 
 import os
+import re
 import sys
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -34,12 +36,67 @@ def _wgpu():
         import wgpu  # the wgpu-py package (absolute import)
     except (ImportError, OSError) as e:
         raise RendererUnavailable(f"{INSTALL} ({type(e).__name__}: {e})") from None
+    _warm_ffi_types()
     try:  # only the Vulkan backend: skips probing EGL/GL adapters (faster, and no second llvmpipe adapter)
         from wgpu.backends.wgpu_native.extras import set_instance_extras
         set_instance_extras(backends=["Vulkan"])
     except Exception:  # noqa: BLE001 — older wgpu-py, or the instance already exists: enumerate all
         pass
     return wgpu
+
+
+def prepare() -> None:
+    """At the worker's start: import wgpu-py (cffi reads wgpu.h: the bulk of the start-up), parse its
+    C types and make the Vulkan-only instance. A missing wgpu is left for the first request to report."""
+    try:
+        _wgpu()
+    except RendererUnavailable:
+        pass
+
+
+_WGPU_CTYPE = re.compile(r'\b(new_struct_p|new_struct|new_array|ffi\.new|ffi\.cast|ffi\.typeof|ffi\.sizeof|'
+                         r'ffi\.callback)\(\s*"([^"]+)"')
+
+
+def _warm_ffi_types() -> None:
+    """Parse every C type wgpu-py's calls name in ONE pycparser run, ahead of use.
+
+    wgpu-py (cffi, ABI mode) names its structs by string (`ffi.new("WGPURenderPipelineDescriptor *")`);
+    cffi parses each new string with pycparser, and every parse re-reads a typedef line for all ~430
+    type names of wgpu.h: ~10-25 ms per type, and a draw's first context + pipeline meet ~110 of them
+    (over a second of "init" and "pipeline" that was pure Python parsing, not wgpu or the driver).
+    The type strings are read from wgpu-py's own sources (so they match its calls exactly) and parsed
+    together, filling cffi's cache as `ffi.typeof` would. Any surprise (another cffi or wgpu-py) leaves
+    the cache as it was: the calls then parse lazily, as before."""
+    try:
+        import pycparser
+        from wgpu.backends.wgpu_native import _ffi
+
+        ffi = _ffi.ffi
+        if getattr(ffi, "_prism_warm", False):
+            return
+        ffi._prism_warm = True
+        names: set[str] = set()
+        for f in Path(_ffi.__file__).parent.glob("*.py"):
+            for fn, lit in _WGPU_CTYPE.findall(f.read_text(encoding="utf-8")):
+                names.add(lit + " *" if fn == "new_struct" else lit)
+        todo = sorted(n for n in names if n not in ffi._parsed_types)
+        if not todo:
+            return
+        parser = ffi._parser
+        with ffi._lock:
+            ast = parser._parse("void __dummy(\n%s\n);" % ",\n".join(todo))[0]
+            params = ast.ext[-1].type.args.params
+            if len(params) != len(todo):
+                return
+            for key, node in zip(todo, params):
+                if isinstance(node, pycparser.c_ast.ID) or key in ffi._parsed_types:
+                    continue
+                tp = parser._get_type_and_quals(node.type)[0]
+                raw = tp.is_raw_function
+                ffi._parsed_types[key] = (ffi._get_cached_btype(tp.as_function_pointer() if raw else tp), raw)
+    except Exception:  # noqa: BLE001 — an optimisation only
+        return
 
 
 @dataclass
