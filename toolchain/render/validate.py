@@ -43,8 +43,7 @@ class Cell:
     init_ms: float = 0.0
     pipeline_ms: float = 0.0
     frame_ms: float = 0.0
-    start_ms: float = 0.0  # the worker process's start-up (spawn to ready: imports, prepare()) if this
-    #                        cell's request was the process's first, else 0
+    start_ms: float = 0.0  # start-up of the worker process that drew it (imports, prepare(): the browser)
     pid: int = 0            # the worker process that drew it
 
     @property
@@ -346,10 +345,9 @@ def _validate(source: str, work: Path, keep: bool, *, renderers, scene, frames, 
 
 
 def _start_ms(res: dict) -> float:
-    """The process start-up a result paid: its worker's spawn-to-ready time on the worker's first
-    request (0 for later requests, which found it running); a shared browser's launch as well."""
-    proc = res.get("process") or {}
-    return float(proc.get("start_ms", 0.0)) if proc.get("request") == 0 else 0.0
+    """The start-up of the worker process that drew a result (spawn to ready: Python, imports, the
+    backend's prepare(), e.g. the browser launch), shared by every cell that process drew."""
+    return float((res.get("process") or {}).get("start_ms", 0.0))
 
 
 def format_table(report: Report) -> str:

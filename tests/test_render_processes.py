@@ -1,0 +1,129 @@
+"""Long-lived renderer workers (issue 20): one process per renderer per job slot for a whole run, fed
+request after request with its context kept, and still isolated: a request that crashes or hangs its
+worker is that cell's "crash" / "timeout", and the next request gets a fresh process. Real renders
+(lavapipe, OSMesa); the failing renderer is a throwaway module drawing with lavapipe's code that
+breaks on its worker's second request, loaded through PRISM_RENDER_BACKENDS_EXTRA."""
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import SHADERS, prism
+from toolchain.render.runner import RendererPool, RendererProcess
+
+SHADER_NAMES = ("alpha_blend", "cube", "fullscreen_blur")  # sorted: the matrix draws them in this order
+
+FLAKY_RENDERER = '''
+"""A throwaway renderer: lavapipe's draw under another name, breaking its worker on the 2nd request."""
+import os
+import time
+from pathlib import Path
+
+from toolchain.render.backends import lavapipe as _lvp
+
+NAME = "flaky"
+TARGETS = ("spirv",)
+_SEEN = []
+
+
+def render(request):
+    _SEEN.append(request.get("op"))
+    if len(_SEEN) == 2:
+        if os.environ["FLAKY_FAULT"] == "abort":
+            os.abort()
+        time.sleep(600)
+    req = dict(request, out_dir=str(Path(request["out_dir"]) / "_flaky"))
+    out = _lvp.render(req)
+    images = []
+    for img in out.get("images", []):
+        new = Path(request["out_dir"]) / Path(img).name.replace("lavapipe-", "flaky-")
+        Path(img).replace(new)
+        images.append(str(new))
+    return {**out, "images": images, "renderer": NAME}
+'''
+
+
+@pytest.fixture(scope="module")
+def corpus(tmp_path_factory) -> Path:
+    d = tmp_path_factory.mktemp("corpus")
+    for name in SHADER_NAMES:
+        shutil.copy(SHADERS / f"{name}.glsl", d)
+        shutil.copy(SHADERS / f"{name}.scene.toml", d)
+    shutil.copytree(SHADERS / "include", d / "include")
+    return d
+
+
+def _cells(out: Path) -> list[dict]:
+    return json.loads((out / "matrix.json").read_text())["cells"]
+
+
+def test_a_worker_serves_several_requests_with_its_context_kept(tmp_path):
+    p = RendererProcess("lavapipe")
+    try:
+        results = [p.request({"op": "clear", "resolution": [8, 4], "clear": [0, 1, 0, 1],
+                              "out": str(tmp_path / f"c{i}.png")}, timeout=120) for i in range(3)]
+    finally:
+        p.close()
+    assert [r["status"] for r in results] == ["ok"] * 3, results
+    assert p.starts == 1
+    assert len({r["process"]["pid"] for r in results}) == 1
+    assert [r["process"]["request"] for r in results] == [0, 1, 2]
+    assert [r["context_reused"] for r in results] == [False, True, True]
+    assert results[0]["process"]["start_ms"] > 0
+    assert all((tmp_path / f"c{i}.png").is_file() for i in range(3))
+
+
+def test_a_pool_lends_one_worker_per_caller_and_reuses_it(tmp_path):
+    with RendererPool() as pool:
+        with pool.process("osmesa") as a, pool.process("osmesa") as b:
+            assert a is not b  # two callers at once: two workers
+        with pool.process("osmesa") as c:
+            assert c in (a, b)  # later: an idle one again
+        res = [pool.run("osmesa", {"op": "probe"}, timeout=120) for _ in range(3)]
+        assert pool.starts == {"osmesa": 1}  # only the probes started a process: the same one each time
+    assert [r["status"] for r in res] == ["ok"] * 3 and len({r["process"]["pid"] for r in res}) == 1
+
+
+@pytest.mark.parametrize("fault,status", [("abort", "crash"), ("hang", "timeout")])
+def test_a_crash_or_hang_costs_its_cell_and_the_next_request_gets_a_fresh_process(corpus, tmp_path, fault,
+                                                                                     status):
+    d = tmp_path / "renderers"
+    d.mkdir()
+    (d / "flaky.py").write_text(FLAKY_RENDERER)
+    env = {"PRISM_RENDER_BACKENDS_EXTRA": str(d), "FLAKY_FAULT": fault}
+    r = prism("matrix", corpus, "--renderers", "lavapipe,flaky", "--targets", "spirv", "--frames", "0",
+              "--jobs", "1", "--timeout", "6", "--no-expectations", "-o", "mx", cwd=tmp_path, env=env, timeout=300)
+    assert r.returncode == 1, r.stdout + r.stderr  # the broken cell is an unexpected failure
+    cells = {(c["shader"], c["renderer"]): c for c in _cells(tmp_path / "mx")}
+    first, second, third = (cells[(f"{n}.glsl", "flaky")] for n in SHADER_NAMES)
+    assert first["render_status"] == "ok" and first["status"] == "pass", first["diagnostics"]
+    assert second["render_status"] == status and second["status"] == status, second
+    assert ("SIGABRT" if fault == "abort" else "timed out after 6 s") in " ".join(second["diagnostics"])
+    assert second["render_pid"] == 0
+    # the next shader is drawn, by a fresh process that paid its own start-up
+    assert third["render_status"] == "ok" and third["status"] == "pass", third["diagnostics"]
+    assert third["render_pid"] and third["render_pid"] != first["render_pid"]
+    assert third["start_ms"] > 0 and first["start_ms"] > 0
+    # lavapipe, beside it, drew all three in one process
+    lvp = [cells[(f"{n}.glsl", "lavapipe")] for n in SHADER_NAMES]
+    assert all(c["status"] == "pass" for c in lvp) and len({c["render_pid"] for c in lvp}) == 1
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_a_matrix_run_starts_at_most_one_process_per_renderer_per_job_slot(corpus, tmp_path, jobs):
+    r = prism("matrix", corpus, "--renderers", "lavapipe,osmesa", "--targets", "spirv,glsl330,glsl450",
+              "--frames", "0", "--jobs", str(jobs), "--no-expectations", "-o", "mx", cwd=tmp_path, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    cells = [c for c in _cells(tmp_path / "mx") if c["renderer"] != "none"]
+    assert cells and all(c["status"] == "pass" for c in cells)
+    for renderer in ("lavapipe", "osmesa"):
+        mine = [c for c in cells if c["renderer"] == renderer]
+        pids = {c["render_pid"] for c in mine}
+        assert 0 not in pids
+        assert {c["shader"] for c in mine} == {f"{n}.glsl" for n in SHADER_NAMES}
+        assert len(pids) <= jobs, (renderer, pids)
+        # start-up is paid once per process: on its first request only
+        assert sum(c["start_ms"] > 0 for c in mine) == len(pids), [(c["key"], c["start_ms"]) for c in mine]
