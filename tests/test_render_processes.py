@@ -127,3 +127,27 @@ def test_a_matrix_run_starts_at_most_one_process_per_renderer_per_job_slot(corpu
         assert len(pids) <= jobs, (renderer, pids)
         # start-up is paid once per process: on its first request only
         assert sum(c["start_ms"] > 0 for c in mine) == len(pids), [(c["key"], c["start_ms"]) for c in mine]
+
+
+def test_the_summary_reports_process_start_up_apart_from_init_and_compile_per_target(corpus, tmp_path):
+    r = prism("matrix", corpus, "--renderers", "lavapipe,osmesa", "--targets", "spirv,glsl330,glsl450",
+              "--frames", "0", "--jobs", "1", "--no-expectations", "-o", "mx", cwd=tmp_path, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    cells = _cells(tmp_path / "mx")
+    # compile time is each target's own (emission), not the source's total repeated in every column
+    for shader in {c["shader"] for c in cells}:
+        own = {c["target"]: c["compile_ms"] for c in cells if c["shader"] == shader}
+        shared = {c["compile_shared_ms"] for c in cells if c["shader"] == shader}
+        assert set(own) == {"spirv", "glsl330", "glsl450"} and all(v > 0 for v in own.values())
+        assert len(shared) == 1 and shared.pop() > 0
+        assert len(set(own.values())) == 3, own
+    md = (tmp_path / "mx" / "summary.md").read_text()
+    rows = {ln.split("|")[1].strip(): [x.strip() for x in ln.strip("|").split("|")]
+            for ln in md.splitlines() if ln.startswith("| lavapipe |") or ln.startswith("| osmesa |")}
+    assert set(rows) == {"lavapipe", "osmesa"}, md
+    for r_name, row in rows.items():
+        _name, processes, requests, start, first_init, later_init = row
+        assert processes == "1" and requests == str(len(SHADER_NAMES) * (1 if r_name == "lavapipe" else 2))
+        assert float(start) > 0 and float(first_init) > 0
+        assert float(later_init) < float(first_init)  # later scenes reuse the context
+    assert "Compile shared by a source's targets" in md

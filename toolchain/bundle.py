@@ -49,6 +49,10 @@ class Bundle:
     targets: list[str] = field(default_factory=list)  # what was asked for (every program has each)
     unit: Any = None  # the front end's SourceUnit (not serialised)
     warnings: list = field(default_factory=list)
+    # where the compile's time went (not serialised): "shared" = front end + the SPIR-V hubs and
+    # descriptors every target uses; "targets" = per target, its emission and post-checks (and its
+    # own hub when the source branches on target macros)
+    timings_ms: dict = field(default_factory=dict)
 
     def reflection(self) -> dict:
         """The reflection.json document."""

@@ -11,6 +11,7 @@ depfiles, generated structs).
 from __future__ import annotations
 
 import re
+import time
 
 from . import _native_loader
 from . import targets as targets_mod
@@ -35,16 +36,20 @@ _TARGET_MACRO = re.compile(r"\b(?:SOKOL|PRISM)_[A-Z0-9_]+\b")
 def compile_source(paths: str | list[str], options: CompileOptions | None = None) -> Bundle:
     """Compile one source (an annotated .glsl, a .wgsl, or one/two Vulkan stage files)."""
     options = options or CompileOptions()
+    t0 = time.perf_counter()
     unit = load_source(paths if isinstance(paths, (list, tuple)) and len(paths) > 1 else
                        (paths[0] if isinstance(paths, (list, tuple)) else paths),
                        include_dirs=options.include_dirs, defines=options.defines,
                        allow_include_outside=options.allow_include_outside)
     targets = targets_mod.resolve(options.targets)
-    programs = {p.name: _compile_program(unit, p, targets, options) for p in unit.programs}
+    timings = {"shared": (time.perf_counter() - t0) * 1000.0, "targets": {t.name: 0.0 for t in targets}}
+    programs = {p.name: _compile_program(unit, p, targets, options, timings) for p in unit.programs}
     bundle = Bundle(source=unit.path, module=unit.module, programs=programs, options=options.as_dict(),
                     targets=[t.name for t in targets],
-                    dependencies=list(unit.dependencies), versions=tool_versions(), unit=unit)
+                    dependencies=list(unit.dependencies), versions=tool_versions(), unit=unit, timings_ms=timings)
+    t1 = time.perf_counter()
     attach_descriptors(bundle)
+    timings["shared"] += (time.perf_counter() - t1) * 1000.0
     return bundle
 
 
@@ -55,7 +60,8 @@ def tool_versions() -> dict:
 
 # ---- per program -----------------------------------------------------------------------------
 
-def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, options: CompileOptions) -> ProgramBundle:
+def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, options: CompileOptions,
+                     timings: dict) -> ProgramBundle:
     _native_loader.at(prog)  # a library's crash or time-out is reported at this program's stages
     for t in targets:
         for stage, st in prog.stages.items():
@@ -73,12 +79,20 @@ def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, optio
         if key:
             t = group[0]
             defines.update({t.sokol_define: "1", t.define: "1"} if t.sokol_define else {t.define: "1"})
+        t0 = time.perf_counter()
         hub, reflection = build_hub(unit, prog, defines, options)
         if getattr(prog, "glstyle", None) is not None:
             from .back.gl_uniforms import glstyle_reflection
             reflection["glstyle"] = glstyle_reflection(prog.glstyle, reflection, targets, options)
+        hub_ms = (time.perf_counter() - t0) * 1000.0
+        if key:  # this target's own hub (its macros defined)
+            timings["targets"][group[0].name] += hub_ms
+        else:
+            timings["shared"] += hub_ms
         for t in group:
+            t0 = time.perf_counter()
             _emit_target(unit, prog, t, hub, reflection, options, bundle)
+            timings["targets"][t.name] += (time.perf_counter() - t0) * 1000.0
         if not bundle.reflection:
             bundle.reflection = reflection
         else:  # another variant of the same program: same resources, more targets

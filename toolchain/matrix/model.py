@@ -29,7 +29,8 @@ class MatrixCell:
     unexpected: str | None = None     # "fail" | "pass" | None
     diagnostics: list[str] = field(default_factory=list)
     reasons: dict = field(default_factory=lambda: {"compile": [], "render": [], "golden": [], "cross": []})
-    compile_ms: float = 0.0
+    compile_ms: float = 0.0           # this target's own compile: emission, post-checks (+ its own hub)
+    compile_shared_ms: float = 0.0    # the source's compile shared by its targets: front end, SPIR-V hub
     init_ms: float = 0.0
     pipeline_ms: float = 0.0
     frame_ms: float = 0.0

@@ -132,14 +132,25 @@ def plan(paths: list[str], opts: Options) -> Plan:
 
 # --------------------------------------------------------------------------- compile
 def _compile_job(source: str, out_dir: str, targets: list[str]) -> dict:
-    """In a pool worker: compile and write; returns the manifest and the time."""
-    from ..build_one import compile_to_dir
+    """In a pool worker: compile and write; returns the manifest and where the time went: per
+    target (its emission, post-checks, MSL's clang check) and shared by the targets (front end, hub)."""
+    from ..build_one import compile_bundle
     from ..options import CompileOptions
 
+    opts = CompileOptions(targets=targets)
     t0 = time.perf_counter()
-    compile_to_dir([source], out_dir, CompileOptions(targets=targets))
+    bundle = compile_bundle([source], opts)
+    timings = bundle.timings_ms
+    if opts.msl_check and "msl" in timings["targets"]:
+        from ..back.msl.check import check_bundle
+
+        t1 = time.perf_counter()
+        check_bundle(bundle)
+        timings["targets"]["msl"] += (time.perf_counter() - t1) * 1000
+    bundle.write(out_dir)
     ms = (time.perf_counter() - t0) * 1000
-    return {"ms": ms, "manifest": json.loads((Path(out_dir) / "manifest.json").read_text())}
+    return {"ms": ms, "targets_ms": dict(timings["targets"]), "shared_ms": timings["shared"],
+            "manifest": json.loads((Path(out_dir) / "manifest.json").read_text())}
 
 
 def _outcome(result) -> tuple[str, list[str]]:
@@ -169,7 +180,8 @@ def compile_all(pl: Plan, out_dir: Path, jobs: int, progress: Progress) -> dict:
         if res.status == "ok":
             for t in need[s]:
                 out[s][t] = {"status": "ok", "artifacts": str(art_root / s), "manifest": res.value["manifest"],
-                             "ms": res.value["ms"], "diagnostics": []}
+                             "ms": res.value["targets_ms"][t], "shared_ms": res.value["shared_ms"],
+                             "diagnostics": []}
             progress.advance(f"compiled {s}")
         else:
             retry.append(s)
@@ -180,10 +192,12 @@ def compile_all(pl: Plan, out_dir: Path, jobs: int, progress: Progress) -> dict:
             s, t = res.key
             if res.status == "ok":
                 out[s][t] = {"status": "ok", "artifacts": str(art_root / s / t), "manifest": res.value["manifest"],
-                             "ms": res.value["ms"], "diagnostics": []}
+                             "ms": res.value["targets_ms"][t], "shared_ms": res.value["shared_ms"],
+                             "diagnostics": []}
             else:
                 st, diags = _outcome(res)
-                out[s][t] = {"status": st, "artifacts": None, "manifest": None, "ms": 0.0, "diagnostics": diags}
+                out[s][t] = {"status": st, "artifacts": None, "manifest": None, "ms": 0.0, "shared_ms": 0.0,
+                             "diagnostics": diags}
         for s in retry:
             progress.advance(f"compiled {s} per target")
     return out
@@ -248,7 +262,7 @@ def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progr
         c = compiled[s][t]
         return MatrixCell(shader=s, program=sh.program or _first_program(c) or Path(s).stem.split(".")[0], target=t, renderer=r, frame=i,
                           time=sh.frames[i] if i < len(sh.frames) else 0.0, source=str(sh.path),
-                          compile_ms=round(c["ms"], 3))
+                          compile_ms=round(c["ms"], 3), compile_shared_ms=round(c.get("shared_ms", 0.0), 3))
 
     # Cells that are not drawn: compile failures, no renderer, no scene.
     for s, t, r in pl.units:

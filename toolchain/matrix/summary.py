@@ -58,20 +58,7 @@ def render(report: dict) -> str:
             flips = [c.worst_flip() for c in g if c.worst_flip() is not None]
             row.append(group_mark(g) + _flip(max(flips) if flips else None))
         lines.append("| " + " | ".join(row) + " |")
-    lines += ["", "| target/renderer | cells | pass | worst FLIP | init ms (mean) | pipeline ms (mean) | "
-                  "frame ms (mean) | compile ms (mean) |", "|---|---|---|---|---|---|---|---|"]
-    for col in cols:
-        g = [c for c in cells if c.column == col]
-        drawn = [c for c in g if c.image]
-        flips = [c.worst_flip() for c in g if c.worst_flip() is not None]
-
-        def mean(vals):
-            vals = list(vals)
-            return f"{sum(vals) / len(vals):.1f}" if vals else "–"
-        worst = f"{max(flips):.4f}" if flips else "–"
-        lines.append(f"| {col} | {len(g)} | {sum(c.status == 'pass' for c in g)} | {worst} | "
-                     f"{mean(c.init_ms for c in drawn)} | {mean(c.pipeline_ms for c in drawn)} | "
-                     f"{mean(c.frame_ms for c in drawn)} | {mean(c.compile_ms for c in g)} |")
+    lines += timing_section(cells)
     if unexpected:
         lines += ["", "### Unexpected results", ""]
         for c in unexpected:
@@ -98,6 +85,51 @@ def render(report: dict) -> str:
             lines.append("- " + ", ".join(f"{k} {v}" for k, v in tv.items()))
         lines += ["", "</details>"]
     return "\n".join(lines) + "\n"
+
+
+def _mean(vals) -> str:
+    vals = list(vals)
+    return f"{sum(vals) / len(vals):.1f}" if vals else "–"
+
+
+def timing_section(cells: list[MatrixCell]) -> list[str]:
+    """Where the time went: per column the per-scene costs (context init, pipeline, frame) and the
+    target's own compile; then per renderer its long-lived worker processes and their start-up (paid
+    once per process, not per scene); then the compile its targets share, per source."""
+    lines = ["", "| target/renderer | cells | pass | worst FLIP | init ms (mean) | pipeline ms (mean) | "
+                 "frame ms (mean) | compile ms (mean, own) |", "|---|---|---|---|---|---|---|---|"]
+    for col in columns(cells):
+        g = [c for c in cells if c.column == col]
+        drawn = [c for c in g if c.image]
+        flips = [c.worst_flip() for c in g if c.worst_flip() is not None]
+        worst = f"{max(flips):.4f}" if flips else "–"
+        own = {(c.shader, c.program): c.compile_ms for c in g}  # frames share their compile
+        lines.append(f"| {col} | {len(g)} | {sum(c.status == 'pass' for c in g)} | {worst} | "
+                     f"{_mean(c.init_ms for c in drawn)} | {_mean(c.pipeline_ms for c in drawn)} | "
+                     f"{_mean(c.frame_ms for c in drawn)} | {_mean(own.values())} |")
+    by_renderer: dict[str, list[MatrixCell]] = {}
+    for c in cells:
+        if c.render_pid:
+            by_renderer.setdefault(c.renderer, []).append(c)
+    if by_renderer:
+        lines += ["", "Renderer processes: long-lived workers fed scene after scene; start-up = spawn to ready "
+                      "(Python, imports, the backend's prepare()), paid once per process; init = the context "
+                      "on a process's first request (later requests reuse it).", "",
+                  "| renderer | processes | requests | start-up ms (mean per process) | init ms (first request) | "
+                  "init ms (later, mean) |", "|---|---|---|---|---|---|"]
+        for r, g in by_renderer.items():
+            requests = {(c.render_pid, c.shader, c.program, c.target): c for c in g}
+            firsts = [c for c in requests.values() if c.start_ms > 0]
+            later = [c for c in requests.values() if c.start_ms <= 0]
+            lines.append(f"| {r} | {len({c.render_pid for c in g})} | {len(requests)} | "
+                         f"{_mean(c.start_ms for c in firsts)} | {_mean(c.init_ms for c in firsts)} | "
+                         f"{_mean(c.init_ms for c in later)} |")
+    shared = {c.shader: c.compile_shared_ms for c in cells if c.compile_shared_ms}
+    if shared:
+        lines += ["", f"Compile shared by a source's targets (front end, SPIR-V hub, descriptors): "
+                      f"{_mean(shared.values())} ms per source (mean of {len(shared)}); the columns' compile is "
+                      f"each target's own part."]
+    return lines
 
 
 def _md(s: str) -> str:
