@@ -1,20 +1,16 @@
 """Benchmark (not a test): speed against error for the cube's render validation, per renderer.
 
-    python bench/validate.py [--repeat 3]
+    python bench/validate.py [--repeat 3] [--baseline CHECKOUT]
 
-Prints, side by side from one run: per renderer × target the start-up of a shared worker process
-(the browser renderers' Chromium: launch + page load, paid once for both), the context/device init,
-pipeline creation (incl. the warm-up draw), draw+readback per frame (median), and the error against
-the golden image (max channel difference, FLIP mean) and against the cross-renderer reference; then
-the wall time of the whole `prism validate shaders/cube.glsl` (cold processes, compile included) with
-every renderer and without the browser renderers, runs interleaved, medians of --repeat and their
-ratio (goal: the browsers cost at most 1.5x). `--baseline CHECKOUT` takes the reference run from
-another Prism checkout (e.g. the main branch before the browser renderers) with its own defaults.
-
-Prints, side by side from one run: per renderer × target the context/device init, pipeline creation
-(incl. the warm-up draw), draw+readback per frame (median), and the error against the golden image
-(max channel difference, FLIP mean) and against the cross-renderer reference; then the wall time of
-the whole `prism validate shaders/cube.glsl` (cold processes, compile included), median of --repeat.
+Runs the whole `prism validate shaders/cube.glsl -o TMP` (cold processes, compile included) --repeat
+times with every renderer and without the browser renderers (and with --baseline's checkout, e.g.
+a worktree of the main branch, its own defaults), interleaved, and prints from those same runs,
+medians: per renderer × target the start-up of its worker process (spawn to ready: Python, imports,
+the backend's prepare() — the browser launch, wgpu's library load), the context init, pipeline
+creation (incl. the warm-up draw), draw+readback per frame, and the error against the golden image
+(max channel difference, FLIP mean) and against the cross-renderer reference; wgpu's init + pipeline
+against lavapipe's on the same Vulkan driver (goal: at most 3x; and before/after with --baseline);
+then the wall times and their ratios (goal: the browsers cost at most 1.5x).
 
 Then cpu-msl's own costs beside lavapipe's, medians of --repeat: compiling the cube for msl (SPIRV-Cross
 plus the clang syntax check, with an empty and a warm check cache, and with --no-msl-check) against
@@ -24,10 +20,13 @@ each as the worker's pipeline time (incl. the warm-up draw); and the draw per fr
 from __future__ import annotations
 
 import argparse
+import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -35,55 +34,97 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 
+def _validate_run(root: Path, out: Path, extra: list[str]) -> tuple[float, list[dict]]:
+    """One cold `prism validate shaders/cube.glsl -o OUT` with checkout `root`: (wall s, its cells)."""
+    env = dict(os.environ, PYTHONPATH=str(root), PRISM_NO_DAEMON="1")
+    shutil.rmtree(out, ignore_errors=True)
+    t = time.perf_counter()
+    r = subprocess.run([sys.executable, "-m", "toolchain.cli", "validate", str(root / "shaders" / "cube.glsl"),
+                        "-o", str(out), *extra], env=env, capture_output=True, text=True, cwd=str(root))
+    wall = time.perf_counter() - t
+    if r.returncode:
+        print(r.stdout[-2000:], r.stderr[-2000:])
+    rep = out / "report.json"
+    return wall, (json.loads(rep.read_text())["cells"] if rep.exists() else [])
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--baseline", help="a Prism checkout to time the reference run with (default: this one, "
-                                       "without the browser renderers)")
+    ap.add_argument("--baseline", help="a Prism checkout to time the reference runs with (e.g. the main branch)")
     args = ap.parse_args()
-    from toolchain.render.validate import validate
-
-    report = validate(str(ROOT / "shaders" / "cube.glsl"))
-    print(f"{'renderer/target':<24} {'start ms':>8} {'init ms':>8} {'pipeline ms':>12} {'frame ms (med)':>15} "
-          f"{'golden max':>11} {'golden FLIP':>12} {'cross FLIP':>11} {'device'}")
-    seen = set()
-    for c in report.cells:
-        key = f"{c.renderer}/{c.target}"
-        if key in seen:
-            continue
-        seen.add(key)
-        cells = [x for x in report.cells if f"{x.renderer}/{x.target}" == key]
-        frame = statistics.median(x.frame_ms for x in cells)
-        gmax = max((x.golden_metrics or {}).get("max_diff", 0) for x in cells)
-        gflip = max((x.golden_metrics or {}).get("flip_mean", 0.0) for x in cells)
-        cflip = max(((x.cross_metrics or {}).get("flip_mean") or 0.0) for x in cells)
-        print(f"{key:<24} {c.start_ms:8.1f} {c.init_ms:8.1f} {c.pipeline_ms:12.1f} {frame:15.2f} {gmax:11d} "
-              f"{gflip:12.5f} {cflip:11.5f} {c.device}")
-    print(f"cells: {sum(c.status == 'pass' for c in report.cells)}/{len(report.cells)} pass")
-    report.cleanup()
-
+    med = statistics.median
+    tmp = Path(tempfile.mkdtemp(prefix="prism-bench-validate-"))
     from toolchain.render.registry import names
 
     without = ",".join(r for r in names() if not r.startswith("chromium-"))
-    base = Path(args.baseline).resolve() if args.baseline else ROOT
-    ref_label = f"{base} (its defaults)" if args.baseline else f"without the browsers ({without})"
-    runs = {"every renderer": [], ref_label: []}
-    configs = [(ROOT, []), (base, [] if args.baseline else ["--renderers", without])]
-    for _ in range(args.repeat):
-        for label, (root, extra) in zip(runs, configs):
-            env = dict(os.environ, PYTHONPATH=str(root), PRISM_NO_DAEMON="1")
-            t = time.perf_counter()
-            r = subprocess.run([sys.executable, "-m", "toolchain.cli", "validate", str(root / "shaders" / "cube.glsl"),
-                                *extra], env=env, capture_output=True, text=True, cwd=str(root))
-            runs[label].append(time.perf_counter() - t)
-            if r.returncode:
-                print(r.stdout[-2000:], r.stderr[-2000:])
+    base = Path(args.baseline).resolve() if args.baseline else None
+    configs = {"every renderer": (ROOT, [])}
+    configs[f"without the browsers ({without})"] = (ROOT, ["--renderers", without])
+    if base:
+        configs[f"baseline {base}, every renderer"] = (base, [])
+    walls: dict[str, list[float]] = {k: [] for k in configs}
+    cells: dict[str, list[list[dict]]] = {k: [] for k in configs}
+    for i in range(args.repeat):  # interleaved: the machine's load hits every configuration alike
+        for label, (root, extra) in configs.items():
+            w, cs = _validate_run(root, tmp / f"run{i}-{len(walls[label])}-{hash(label) & 0xffff}", extra)
+            walls[label].append(w)
+            cells[label].append(cs)
+
+    runs = cells["every renderer"]
+    last = runs[-1]
+    print(f"`prism validate shaders/cube.glsl`, medians of {args.repeat} cold runs (start = the renderer's worker "
+          f"process, spawn to ready: Python, imports, prepare(); init = its context; pipeline incl. the warm-up draw)")
+    print(f"{'renderer/target':<24} {'start ms':>8} {'init ms':>8} {'pipeline ms':>12} {'frame ms (med)':>15} "
+          f"{'golden max':>11} {'golden FLIP':>12} {'cross FLIP':>11} {'device'}")
+
+    def per(run: list[dict], key: str) -> dict:
+        out = {}
+        for c in run:
+            out.setdefault(f"{c['renderer']}/{c['target']}", c)
+        return {k: float(v.get(key) or 0.0) for k, v in out.items()}
+
+    def medians(runs_: list[list[dict]], key: str) -> dict:
+        keys = {k for r in runs_ for k in per(r, key)}
+        return {k: med(per(r, key).get(k, 0.0) for r in runs_) for k in keys}
+
+    start, init, pipe = (medians(runs, k) for k in ("start_ms", "init_ms", "pipeline_ms"))
+    seen = []
+    for c in last:
+        key = f"{c['renderer']}/{c['target']}"
+        if key in seen:
+            continue
+        seen.append(key)
+        mine = [x for r in runs for x in r if f"{x['renderer']}/{x['target']}" == key]
+        frame = med(x["frame_ms"] for x in mine)
+        gmax = max((x.get("golden_metrics") or {}).get("max_diff", 0) for x in mine)
+        gflip = max((x.get("golden_metrics") or {}).get("flip_mean", 0.0) for x in mine)
+        cflip = max(((x.get("cross_metrics") or {}).get("flip_mean") or 0.0) for x in mine)
+        print(f"{key:<24} {start[key]:8.1f} {init[key]:8.1f} {pipe[key]:12.1f} {frame:15.2f} {gmax:11d} "
+              f"{gflip:12.5f} {cflip:11.5f} {c['device']}")
+    print(f"cells: {sum(c['status'] == 'pass' for c in last)}/{len(last)} pass")
+    if "wgpu/wgsl" in init and "lavapipe/spirv" in init:
+        w, lv = init["wgpu/wgsl"] + pipe["wgpu/wgsl"], init["lavapipe/spirv"] + pipe["lavapipe/spirv"]
+        print(f"\nwgpu init + pipeline {w:.1f} ms vs lavapipe {lv:.1f} ms (same Vulkan driver): {w / lv:.2f}x "
+              f"(goal <= 3); with the process start: {w + start['wgpu/wgsl']:.1f} vs "
+              f"{lv + start['lavapipe/spirv']:.1f} ms ({(w + start['wgpu/wgsl']) / (lv + start['lavapipe/spirv']):.2f}x)")
+        if base:
+            b = cells[f"baseline {base}, every renderer"]
+            bi, bp = medians(b, "init_ms"), medians(b, "pipeline_ms")
+            if "wgpu/wgsl" in bi:
+                bw, blv = bi["wgpu/wgsl"] + bp["wgpu/wgsl"], bi["lavapipe/spirv"] + bp["lavapipe/spirv"]
+                print(f"baseline (same runs, interleaved): wgpu init + pipeline {bw:.1f} ms vs lavapipe {blv:.1f} ms "
+                      f"({bw / blv:.2f}x); wgpu before / after: {bw / w:.1f}x")
+
     print(f"\nwhole `prism validate shaders/cube.glsl` (cold processes, compile included), {args.repeat} runs each, "
           f"interleaved:")
-    for label, walls in runs.items():
-        print(f"  {label:<48} median {statistics.median(walls):.2f} s (min {min(walls):.2f}, max {max(walls):.2f})")
-    a, b = (statistics.median(w) for w in runs.values())
-    print(f"  ratio every renderer / reference: {a / b:.2f} (goal <= 1.5)")
+    for label, ws in walls.items():
+        print(f"  {label:<56} median {med(ws):.2f} s (min {min(ws):.2f}, max {max(ws):.2f})")
+    a, b = med(walls["every renderer"]), med(walls[f"without the browsers ({without})"])
+    print(f"  ratio every renderer / without the browsers: {a / b:.2f} (goal <= 1.5)")
+    if base:
+        print(f"  ratio baseline / this checkout: {med(walls[f'baseline {base}, every renderer']) / a:.2f}")
+    shutil.rmtree(tmp, ignore_errors=True)
     cpu_msl(args.repeat)
 
 

@@ -81,10 +81,12 @@ def discover(paths: list[str]) -> list[Shader]:
     if not found:
         raise PrismError(Diagnostic(str(paths[0]) if paths else "<command line>", 0, 0,
                                     f"no shader sources ({', '.join(SOURCE_SUFFIXES)}) found"))
-    names = [f.name for f in found]
+    from collections import Counter
+
+    names = Counter(f.name for f in found)
     out = []
     for f in found:
-        name = f.name if names.count(f.name) == 1 else f.as_posix()
+        name = f.name if names[f.name] == 1 else f.as_posix()
         scene = f.with_suffix(".scene.toml")
         out.append(Shader(name, f, scene if scene.exists() else None))
     return out
