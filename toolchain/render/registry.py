@@ -83,14 +83,14 @@ def load(name: str) -> ModuleType | None:
 
 
 def renderers() -> dict[str, Renderer]:
-    """Every registered renderer, in listing order."""
-    from toolchain import targets as targets_mod
-
-    return _renderers(os.environ.get(EXTRA_ENV, ""), str(targets_mod.targets_dir()))
+    """Every registered renderer, in listing order. Cached per value of the two environment
+    variables that change the answer (called per cell when sorting reports: no path resolution here)."""
+    return _renderers(os.environ.get(EXTRA_ENV, ""), os.environ.get("PRISM_TARGETS_DIR", ""))
 
 
 @lru_cache(maxsize=8)
-def _renderers(extra: str, targets_dir: str) -> dict[str, Renderer]:
+def _renderers(extra: str, targets_env: str) -> dict[str, Renderer]:
+    """(`targets_env`: $PRISM_TARGETS_DIR, which `toolchain.targets.targets_dir` reads.)"""
     from toolchain import targets as targets_mod
 
     profiles = targets_mod.all_targets()
