@@ -151,3 +151,42 @@ def test_the_summary_reports_process_start_up_apart_from_init_and_compile_per_ta
         assert float(start) > 0 and float(first_init) > 0
         assert float(later_init) < float(first_init)  # later scenes reuse the context
     assert "Compile shared by a source's targets" in md
+
+
+_TYPES_SCRIPT = '''
+import json, sys
+from toolchain.render.backends import wgpu as backend
+if sys.argv[1] == "warm":
+    backend._wgpu()
+from wgpu.backends.wgpu_native import _ffi
+names = json.loads(sys.argv[2]) if len(sys.argv) > 2 else None
+ffi = _ffi.ffi
+keys = names if names is not None else sorted(k for k in ffi._parsed_types if " " in k or k.startswith("WGPU"))
+out = {}
+for k in keys:
+    t = ffi._typeof(k, consider_function_as_funcptr=True)  # cffi's cache, as ffi.new/ffi.callback read it
+    out[k] = [t.cname, t.kind, ffi.sizeof(t) if t.kind in ("primitive", "pointer", "struct", "function") else 0]
+print(json.dumps(out))
+'''
+
+
+def test_wgpus_c_types_parsed_in_one_run_equal_cffis_own_parse(tmp_path):
+    pytest.importorskip("wgpu")
+    import os
+    import subprocess
+    import sys
+
+    from tests.conftest import ROOT
+
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+
+    def run(*args):
+        r = subprocess.run([sys.executable, "-c", _TYPES_SCRIPT, *args], capture_output=True, text=True, env=env,
+                           timeout=120)
+        assert r.returncode == 0, r.stderr
+        return json.loads(r.stdout.strip().splitlines()[-1])
+
+    warm = run("warm")
+    assert len(warm) >= 100 and "WGPURenderPipelineDescriptor *" in warm  # wgpu-py's struct types, ahead of use
+    cold = run("cold", json.dumps(sorted(warm)))  # cffi parsing each string itself, one by one
+    assert cold == warm

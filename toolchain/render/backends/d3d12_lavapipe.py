@@ -70,13 +70,13 @@ def _op_draw(ctx: VkContext, request: dict, init_ms: float) -> dict:
     from toolchain.render.backends._draw import load_job
 
     job = load_job(request, NAME)
-    spirv, vk_desc = prepare(job)
+    spirv, vk_desc = hlsl_to_vulkan(job)
     return _vulkan.draw(ctx, job, _info(ctx, init_ms), init_ms, vk_desc, spirv, source="pipeline.d3d12.json",
                         y_up_viewport=True)
 
 
 # --------------------------------------------------------------------------- HLSL -> SPIR-V
-def prepare(job) -> tuple[dict[str, bytes], dict]:
+def hlsl_to_vulkan(job) -> tuple[dict[str, bytes], dict]:
     """Compile both HLSL stages with glslang's HLSL front end and apply D3D12's matching rules.
     Returns (SPIR-V per stage, a pipeline.vulkan.json-shaped descriptor for `_vulkan.draw`)."""
     from toolchain._native_loader import native
