@@ -16,6 +16,10 @@
    slowest shard's wall), the sum over the shards (the machine time), and `prism matrix merge` of the
    n parts (wall), with the critical path's speed-up over n = 1.
 
+Mesa's on-disk shader cache is disabled for every run (MESA_SHADER_CACHE_DISABLE=true): the synthetic
+programs of one size are those of the smaller sizes plus new ones, so a warm cache would make the
+larger sizes look cheaper per cell (or, with the cache filled by an earlier run, the reverse).
+
 Defaults keep it affordable on a 2-core machine: one cheap renderer (lavapipe) and one target (spirv),
 one frame; --renderers / --targets widen it. --quick: sizes 30,100,300 and shards of 100 programs.
 """
@@ -41,7 +45,7 @@ import synth  # noqa: E402 — bench/synth.py beside this file
 def _matrix(args: list[str], narrowing: list[str], out: Path) -> tuple[float, float, dict]:
     """(wall s, CPU s of the run's processes, matrix.json) of one cold `prism matrix` run."""
     env = dict(os.environ, PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""),
-               PRISM_NO_DAEMON="1")
+               PRISM_NO_DAEMON="1", MESA_SHADER_CACHE_DISABLE="true")
     cmd = [sys.executable, "-m", "toolchain.cli", "matrix", *args, "-o", str(out), "--no-expectations",
            "--exit-zero", "-q", *narrowing]
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
