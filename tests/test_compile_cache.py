@@ -105,8 +105,8 @@ def test_a_changed_include_is_a_miss(tmp_path):
     (tmp_path / "tint.glsl").write_text("#define TINT vec4(0.0, 0.5, 0.0, 1.0)\n")
     rc, modules, err = run(tmp_path, "p.glsl", "-o", "b", "--targets", "glsl330", cache=cache)
     assert rc == 0 and compiled(modules), err
-    assert "0.5" in (tmp_path / "b" / "p" / "fragment.glsl330.glsl").read_text()
-    assert "0.5" not in (tmp_path / "a" / "p" / "fragment.glsl330.glsl").read_text()
+    assert "0.5" in (tmp_path / "b" / "p.frag.glsl330.glsl").read_text()
+    assert "0.5" not in (tmp_path / "a" / "p.frag.glsl330.glsl").read_text()
 
 
 def test_options_and_the_toolchain_are_in_the_key(project, tmp_path_factory):

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import os
 import re
+import time
 
 from . import _native_loader
 from . import targets as targets_mod
@@ -41,16 +42,18 @@ def compile_source(paths: str | list[str], options: CompileOptions | None = None
     options = options or CompileOptions()
     if options.stdin is not None:
         provide(STDIN, options.stdin)
+    t0 = time.perf_counter()
     unit = load_source(paths if isinstance(paths, (list, tuple)) and len(paths) > 1 else
                        (paths[0] if isinstance(paths, (list, tuple)) else paths),
                        include_dirs=options.include_dirs, defines=options.defines,
                        allow_include_outside=options.allow_include_outside, stage=options.stage,
                        vulkan_version=options.vulkan_version)
     targets = targets_mod.resolve(options.targets)
+    timings = {"shared": (time.perf_counter() - t0) * 1000.0, "targets": {t.name: 0.0 for t in targets}}
     programs, found = {}, []
     for p in unit.programs:  # every program's errors, not only the first program's
         try:
-            programs[p.name] = _compile_program(unit, p, targets, options)
+            programs[p.name] = _compile_program(unit, p, targets, options, timings)
         except PrismError as exc:
             found += [d for d in exc.diagnostics if d not in found]
     if found:
@@ -58,9 +61,11 @@ def compile_source(paths: str | list[str], options: CompileOptions | None = None
     bundle = Bundle(source=unit.path, module=unit.module, programs=programs, options=options.as_dict(),
                     targets=[t.name for t in targets],
                     dependencies=[d for d in unit.dependencies if os.path.basename(d) != STDIN],
-                    versions=tool_versions(), unit=unit)
+                    versions=tool_versions(), unit=unit, timings_ms=timings)
     bundle.warnings.extend(w for p in programs.values() for w in p.warnings)
+    t1 = time.perf_counter()
     attach_descriptors(bundle)
+    timings["shared"] += (time.perf_counter() - t1) * 1000.0
     return bundle
 
 
@@ -71,7 +76,8 @@ def tool_versions() -> dict:
 
 # ---- per program -----------------------------------------------------------------------------
 
-def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, options: CompileOptions) -> ProgramBundle:
+def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, options: CompileOptions,
+                     timings: dict) -> ProgramBundle:
     _native_loader.at(prog)  # a library's crash or time-out is reported at this program's stages
     for t in targets:
         for stage, st in prog.stages.items():
@@ -89,12 +95,20 @@ def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, optio
         if key:
             t = group[0]
             defines.update({t.sokol_define: "1", t.define: "1"} if t.sokol_define else {t.define: "1"})
+        t0 = time.perf_counter()
         hub, reflection = build_hub(unit, prog, defines, options)
         if getattr(prog, "glstyle", None) is not None:
             from .back.gl_uniforms import glstyle_reflection
             reflection["glstyle"] = glstyle_reflection(prog.glstyle, reflection, targets, options)
+        hub_ms = (time.perf_counter() - t0) * 1000.0
+        if key:  # this target's own hub (its macros defined)
+            timings["targets"][group[0].name] += hub_ms
+        else:
+            timings["shared"] += hub_ms
         for t in group:
+            t0 = time.perf_counter()
             _emit_target(unit, prog, t, hub, reflection, options, bundle)
+            timings["targets"][t.name] += (time.perf_counter() - t0) * 1000.0
         if not bundle.reflection:
             bundle.reflection = reflection
         else:  # another variant of the same program: same resources, more targets

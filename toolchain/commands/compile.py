@@ -231,7 +231,7 @@ def run(args: argparse.Namespace) -> int:
         if pack is not None:
             summary = compile_cache.restore(pack, out, depfile)
             if not args.quiet:
-                print(summary, file=sys.stderr)
+                args.reporter.summary(summary)
             return 0
     from .. import daemon
 

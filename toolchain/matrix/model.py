@@ -61,11 +61,14 @@ class MatrixCell:
     not_drawn: str | None = None      # one of NOT_DRAWN for a compiled cell nothing drew, else None
     diagnostics: list[str] = field(default_factory=list)
     reasons: dict = field(default_factory=lambda: {"compile": [], "render": [], "golden": [], "cross": []})
-    compile_ms: float = 0.0
+    compile_ms: float = 0.0           # this target's own compile: emission, post-checks (+ its own hub)
+    compile_shared_ms: float = 0.0    # the source's compile shared by its targets: front end, SPIR-V hub
     init_ms: float = 0.0
     pipeline_ms: float = 0.0
     frame_ms: float = 0.0
     render_wall_ms: float = 0.0
+    start_ms: float = 0.0             # the worker's start-up (spawn to ready), on its first request only
+    render_pid: int = 0               # the worker process that drew the cell (0: none)
     golden_metrics: dict | None = None
     cross_metrics: dict | None = None
     cross_reference: str | None = None  # key of the consensus cell

@@ -4,7 +4,9 @@ Cells are planned in units of shader × target × renderer (a unit's frames shar
 `--shard i/n` takes every n-th unit of the sorted unit list, starting at the i-th, so the shards of
 one n are disjoint and together are the whole matrix. Each source compiles once with all the
 targets it needs (a failing compile is retried per target to find the failing ones); each renderer
-draws each shader in its own worker process, so a driver crash or hang costs only those cells.
+gets shader after shader on long-lived worker processes (at most one per renderer per job slot,
+`toolchain.render.runner.RendererPool`), one request per target: a driver crash or hang costs only
+that request's cells, and the next request gets a fresh process.
 """
 from __future__ import annotations
 
@@ -79,10 +81,12 @@ def discover(paths: list[str]) -> list[Shader]:
     if not found:
         raise PrismError(Diagnostic(str(paths[0]) if paths else "<command line>", 0, 0,
                                     f"no shader sources ({', '.join(SOURCE_SUFFIXES)}) found"))
-    names = [f.name for f in found]
+    from collections import Counter
+
+    names = Counter(f.name for f in found)
     out = []
     for f in found:
-        name = f.name if names.count(f.name) == 1 else f.as_posix()
+        name = f.name if names[f.name] == 1 else f.as_posix()
         scene = f.with_suffix(".scene.toml")
         out.append(Shader(name, f, scene if scene.exists() else None))
     return out
@@ -130,14 +134,25 @@ def plan(paths: list[str], opts: Options) -> Plan:
 
 # --------------------------------------------------------------------------- compile
 def _compile_job(source: str, out_dir: str, targets: list[str]) -> dict:
-    """In a pool worker: compile and write; returns the manifest and the time."""
-    from ..build_one import compile_to_dir
+    """In a pool worker: compile and write; returns the manifest and where the time went: per
+    target (its emission, post-checks, MSL's clang check) and shared by the targets (front end, hub)."""
+    from ..build_one import compile_bundle
     from ..options import CompileOptions
 
+    opts = CompileOptions(targets=targets)
     t0 = time.perf_counter()
-    compile_to_dir([source], out_dir, CompileOptions(targets=targets))
+    bundle = compile_bundle([source], opts)
+    timings = bundle.timings_ms
+    if opts.msl_check and "msl" in timings["targets"]:
+        from ..back.msl.check import check_bundle
+
+        t1 = time.perf_counter()
+        check_bundle(bundle)
+        timings["targets"]["msl"] += (time.perf_counter() - t1) * 1000
+    bundle.write(out_dir)
     ms = (time.perf_counter() - t0) * 1000
-    return {"ms": ms, "manifest": json.loads((Path(out_dir) / "manifest.json").read_text())}
+    return {"ms": ms, "targets_ms": dict(timings["targets"]), "shared_ms": timings["shared"],
+            "manifest": json.loads((Path(out_dir) / "manifest.json").read_text())}
 
 
 def _outcome(result) -> tuple[str, list[str]]:
@@ -167,7 +182,8 @@ def compile_all(pl: Plan, out_dir: Path, jobs: int, progress: Progress) -> dict:
         if res.status == "ok":
             for t in need[s]:
                 out[s][t] = {"status": "ok", "artifacts": str(art_root / s), "manifest": res.value["manifest"],
-                             "ms": res.value["ms"], "diagnostics": []}
+                             "ms": res.value["targets_ms"][t], "shared_ms": res.value["shared_ms"],
+                             "diagnostics": []}
             progress.advance(f"compiled {s}")
         else:
             retry.append(s)
@@ -178,25 +194,30 @@ def compile_all(pl: Plan, out_dir: Path, jobs: int, progress: Progress) -> dict:
             s, t = res.key
             if res.status == "ok":
                 out[s][t] = {"status": "ok", "artifacts": str(art_root / s / t), "manifest": res.value["manifest"],
-                             "ms": res.value["ms"], "diagnostics": []}
+                             "ms": res.value["targets_ms"][t], "shared_ms": res.value["shared_ms"],
+                             "diagnostics": []}
             else:
                 st, diags = _outcome(res)
-                out[s][t] = {"status": st, "artifacts": None, "manifest": None, "ms": 0.0, "diagnostics": diags}
+                out[s][t] = {"status": st, "artifacts": None, "manifest": None, "ms": 0.0, "shared_ms": 0.0,
+                             "diagnostics": diags}
         for s in retry:
             progress.advance(f"compiled {s} per target")
     return out
 
 
 # --------------------------------------------------------------------------- render
-def _render_task(renderer: str, shader: Shader, targets: list[str], compiled: dict, images_dir: Path,
+def _render_task(pool, renderer: str, shader: Shader, targets: list[str], compiled: dict, images_dir: Path,
                  timeout: float) -> list[tuple[str, dict]]:
-    from ..render.runner import run_renderer
-
-    reqs = [{"op": "draw", "artifacts": compiled[t]["artifacts"], "program": shader.program, "target": t,
-             "scene": str(shader.scene), "frames": shader.frames, "out_dir": str(images_dir)} for t in targets]
-    res = run_renderer(renderer, {"op": "batch", "requests": reqs}, timeout=timeout * len(reqs))
-    per = res.get("results") if res.get("status") == "ok" else [res] * len(reqs)
-    return list(zip(targets, per))
+    """One shader's targets on one borrowed long-lived worker of `renderer`, one request each (a
+    crash costs that target's cells; the next request gets a fresh process)."""
+    out = []
+    with pool.process(renderer) as worker:
+        for t in targets:
+            req = {"op": "draw", "renderer": renderer, "artifacts": compiled[t]["artifacts"],
+                   "program": shader.program, "target": t, "scene": str(shader.scene), "frames": shader.frames,
+                   "out_dir": str(images_dir)}
+            out.append((t, worker.request(req, timeout=timeout)))
+    return out
 
 
 def _failure(res: dict) -> tuple[str, list[str]]:
@@ -243,7 +264,7 @@ def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progr
         c = compiled[s][t]
         return MatrixCell(shader=s, program=sh.program or _first_program(c) or Path(s).stem.split(".")[0], target=t, renderer=r, frame=i,
                           time=sh.frames[i] if i < len(sh.frames) else 0.0, source=str(sh.path),
-                          compile_ms=round(c["ms"], 3))
+                          compile_ms=round(c["ms"], 3), compile_shared_ms=round(c.get("shared_ms", 0.0), 3))
 
     # Cells that are not drawn: compile failures, no renderer, no scene.
     for s, t, r in pl.units:
@@ -282,15 +303,19 @@ def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progr
             for k, ts in tasks.items()}
     todo = {k: ts for k, ts in todo.items() if ts and pl.shaders[k[1]].frames}
     compare = Comparer()
-    # The slowest renderer first, so the other worker fills in meanwhile.
-    order = sorted(todo, key=lambda k: (k[0] != "wgpu", k[1], k[0]))
-    with ThreadPoolExecutor(max(1, opts.jobs)) as ex:
+    from ..render.runner import RendererPool
+
+    # Each job slot (thread) borrows one long-lived worker per renderer and feeds it shader after
+    # shader: at most --jobs processes per renderer, start-up paid once per process.
+    order = sorted(todo, key=lambda k: (k[1], k[0]))
+    with RendererPool() as pool, ThreadPoolExecutor(max(1, opts.jobs)) as ex:
         futures = {}
         for r, s in order:
             sh = pl.shaders[s]
             images_dir = out / "images" / s / sh.program
             images_dir.mkdir(parents=True, exist_ok=True)
-            futures[ex.submit(_render_task, r, sh, todo[(r, s)], compiled[s], images_dir, opts.timeout)] = (r, s)
+            futures[ex.submit(_render_task, pool, r, sh, todo[(r, s)], compiled[s], images_dir,
+                              opts.timeout)] = (r, s)
         for fut in as_completed(futures):
             r, s = futures[fut]
             sh = pl.shaders[s]
@@ -313,6 +338,9 @@ def run(paths: list[str], out_dir: str | Path, opts: Options, *, progress: Progr
                     x.pipeline_ms = float(timings.get("pipeline_ms", 0.0))
                     x.frame_ms = float(frames_ms[i]) if i < len(frames_ms) else 0.0
                     x.render_wall_ms = float(res.get("worker_ms", 0.0))
+                    proc = res.get("process") or {}
+                    x.render_pid = int(proc.get("pid", 0))
+                    x.start_ms = float(proc.get("start_ms", 0.0)) if proc.get("request") == 0 else 0.0
                     if res.get("status") != "ok":
                         x.render_status, x.reasons["render"] = _failure(res)
                         x.not_drawn = "unavailable" if res.get("status") == "unavailable" else None
