@@ -101,7 +101,8 @@ def run(tmp_path_factory):
     targets = root / "targets"
     shutil.copytree(ROOT / "targets", targets)
     profile = (ROOT / "targets" / "spirv.toml").read_text()
-    profile = profile.replace('name = "spirv"', 'name = "spirv-norender"').replace('renderers = ["lavapipe"]', "renderers = []")
+    profile = profile.replace('name = "spirv"', 'name = "spirv-norender"').replace('renderers = ["lavapipe"]', "renderers = []") \
+        .replace('file_tag = ""', 'file_tag = "norender"')
     (targets / "spirv-norender.toml").write_text(profile + "default = false\n")
     env = {"PRISM_RENDER_BACKENDS_EXTRA": str(renderers), "PRISM_TARGETS_DIR": str(targets)}
     r = prism("matrix", ".", "-o", "report", "--renderers", "lavapipe,unplugged", "--targets", "spirv,spirv-norender",
