@@ -22,6 +22,7 @@ from .front import load_source
 from .front.model import ProgramSource, SourceUnit
 from .hub.build import build_hub
 from .hub.lines import declaration_line, first_line
+from .hub.lowering import lower_for_target, note_lowered_push_constants, std140_violation, target_view
 from .options import CompileOptions
 from .pipeline import attach_descriptors
 
@@ -89,16 +90,48 @@ def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, optio
     return bundle
 
 
+def _lower_for_target(prog, t, hub: dict[str, bytes], reflection: dict, options) -> dict[str, bytes]:
+    """The hub SPIR-V as target `t` takes it: push constants as a uniform block, specialization constants
+    frozen (its profile's `[lowering]`); reflection says what was lowered for which target."""
+    env = "vulkan" + options.vulkan_version
+    out = {}
+    for stage, data in hub.items():
+        if "push_constants" in (lowered := lower_for_target(data, t, env))[1]:
+            for pc in reflection.get("push_constants", []):
+                bad = std140_violation(pc["members"])
+                if bad is not None:
+                    st = prog.stages[(pc.get("stages") or [stage])[0]]
+                    f, ln = declaration_line(st, pc["name"])
+                    raise error(f, ln, 1, f"target {t.name} cannot express the std430 layout of push constants "
+                                          f"('{pc['name']}' member '{bad[0]}': {bad[1]}; {t.name} takes push "
+                                          f"constants as a std140 uniform buffer)")
+            note_lowered_push_constants(reflection, t.name)
+        if "spec_constants" in lowered[1]:
+            for sc in reflection.get("spec_constants", []):
+                if t.name not in sc["frozen"]:
+                    sc["frozen"].append(t.name)
+        if lowered[1]:
+            problem = native().spirv_validate(lowered[0], env)
+            if problem:
+                st = prog.stages[stage]
+                raise error(st.file, first_line(st), 1, f"internal error: spirv-val rejected the {stage} SPIR-V "
+                                                        f"lowered for {t.name}: {problem}")
+        out[stage] = lowered[0]
+    return out
+
+
 def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options, bundle: ProgramBundle) -> None:
     src = SOURCE_CLIP[unit.kind]
     fixup = {"flip_y": src["y"] != t.clip_space.get("y", "up"),
              "z": None if src["z"] == t.clip_space.get("z", src["z"]) else
              ("to_zero_one" if t.clip_space["z"] == "0..1" else "to_minus_one_one")}
     mod = emitter(t.emitter)
+    hub = _lower_for_target(prog, t, hub, reflection, options)
+    view = target_view(reflection, t.name)
     for stage, spv in hub.items():
         st = prog.stages[stage]
         _native_loader.at(prog, stage)
-        req = EmitRequest(target=t, stage=stage, spirv=spv, program=reflection, fixup=fixup,
+        req = EmitRequest(target=t, stage=stage, spirv=spv, program=view, fixup=fixup,
                           stage_options=st.options, options=options)
         try:
             out = mod.emit(req)
@@ -122,9 +155,9 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
         bundle.outputs.setdefault(t.name, {})[stage] = StageOutput(
             target=t.name, stage=stage, code=out.code, entry=out.entry,
             file=f"{prog.name}/{stage}.{t.name}.{t.extension}")
-    reflection["bindings"][t.name] = mod.binding_table(reflection, t)
+    reflection["bindings"][t.name] = mod.binding_table(view, t)
     if hasattr(mod, "reflection_extras"):
-        reflection.update(mod.reflection_extras(reflection))
+        reflection.update(mod.reflection_extras(view))
     # Two y mirrors cancel: the target's NDC convention vs the source's, and a flip in the code (Prism's
     # fix-up, or the user's @glsl_options/@msl_options/@hlsl_options flip_vert_y). A mirrored image needs the opposite
     # front face in the descriptors.

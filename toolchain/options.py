@@ -24,10 +24,17 @@ class CompileOptions:
     # installed; toolchain.back.msl.check), run by compile_to_dir; it changes no output either.
     msl_check: bool = True
     allow_include_outside: bool = False  # @include may read outside the source's project and -I dirs
+    # --spec NAME=VALUE / ID=VALUE: specialization-constant defaults (every target); targets that cannot
+    # take specialization constants get them frozen to these values (docs/features.md)
+    spec: dict[str, str] = field(default_factory=dict)
+    # --keep-going: write every target that compiles; the manifest's `missing` lists the others
+    keep_going: bool = False
 
     def as_dict(self) -> dict:
         return {"targets": self.targets, "optimize": self.optimize, "defines": dict(self.defines),
                 "include_dirs": list(self.include_dirs), "spirv_version": self.spirv_version,
                 "vulkan_version": self.vulkan_version, "msl_version": self.msl_version, "msl_ios": self.msl_ios,
                 "gl_uniforms": self.gl_uniforms,
-                **({"allow_include_outside": True} if self.allow_include_outside else {})}
+                **({"allow_include_outside": True} if self.allow_include_outside else {}),
+                **({"spec": dict(self.spec)} if self.spec else {}),
+                **({"keep_going": True} if self.keep_going else {})}

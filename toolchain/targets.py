@@ -30,6 +30,13 @@ class Target:
     options: dict = field(default_factory=dict)
     thresholds: dict = field(default_factory=dict)
     sokol_define: str = ""
+    # What the hub lowers for this target (`[lowering]` of the profile, docs/features.md):
+    # push_constants = "native" | "uniform_block" (the default), spec_constants = "native" (default) | "freeze"
+    lowering: dict = field(default_factory=dict)
+
+    def lowers(self, feature: str) -> str:
+        """How this target takes `feature` ("push_constants", "spec_constants")."""
+        return self.lowering.get(feature, {"push_constants": "uniform_block", "spec_constants": "native"}[feature])
 
     @property
     def define(self) -> str:
@@ -55,7 +62,7 @@ def _load(directory: str) -> dict[str, Target]:
             descriptor=data.get("descriptor", ""), default=bool(data.get("default", True)),
             order=int(data.get("order", 100)),
             options=dict(data.get("options", {})), thresholds=dict(data.get("thresholds", {})),
-            sokol_define=data.get("sokol_define", ""),
+            sokol_define=data.get("sokol_define", ""), lowering=dict(data.get("lowering", {})),
         )
         out[t.name] = t
     return out

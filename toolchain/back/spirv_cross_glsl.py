@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from . import EmitRequest, Emitted
 from .._native_loader import native
+from .gl_uniforms import gl_instance_id
 
 
 OPTION_KEY = "glsl"  # @glsl_options
@@ -26,11 +27,12 @@ def emit(req: EmitRequest) -> Emitted:
         fixup_clipspace=req.fixup["z"] == "to_minus_one_one" or "fixup_clipspace" in user,
         flip_vert_y=req.fixup["flip_y"] or "flip_vert_y" in user,
         units=units(req.program))
+    # gl_InstanceIndex is GL's gl_InstanceID (GL draws with base instance 0, docs/features.md), as
+    # sokol-shdc does: no gl_BaseInstanceARB (an extension) and no SPIRV_Cross_BaseInstance uniform.
+    code = gl_instance_id(code)
     glstyle = req.program.get("glstyle")
     if glstyle:
-        from .gl_uniforms import gl_instance_id, plain_uniforms
-        if "gl_InstanceID" in glstyle.get("builtins", {}):
-            code = gl_instance_id(code)
+        from .gl_uniforms import plain_uniforms
         if glstyle["uniform_style"].get(req.target.name) == "plain":
             code = plain_uniforms(code, glstyle, bool(opts.get("es", False)))
     if not getattr(req.options, "defer_glsl_checks", False):

@@ -1,8 +1,9 @@
 """`spirv_cross_msl` emitter: hub SPIR-V -> Metal Shading Language through SPIRV-Cross.
 
 Index spaces: uniform block slot N -> [[buffer(N)]], storage buffer slot N -> [[buffer(8+N)]],
-texture/storage image slot N -> [[texture(N)]], sampler slot N -> [[sampler(N)]]. Vertex buffers
-start at reflection's `msl_vertex_buffer_base` so they never collide with those."""
+texture/storage image slot N -> [[texture(N)]], sampler slot N -> [[sampler(N)]]. Push constants, lowered
+to a uniform block (docs/features.md), take the first buffer index after the storage buffers. Vertex
+buffers start at reflection's `msl_vertex_buffer_base` so they never collide with those."""
 from __future__ import annotations
 
 from . import EmitRequest, Emitted
@@ -22,6 +23,18 @@ def msl_index(kind: str, slot: int) -> tuple[str, int]:
     return "texture", slot
 
 
+def _storage_end(program: dict) -> int:
+    """First [[buffer(N)]] after the uniform and storage buffers."""
+    slots = [UNIFORM_BUFFER_SLOTS + r["slot"] for r in program.get("storage_buffers", [])]
+    return max(slots, default=UNIFORM_BUFFER_SLOTS - 1) + 1
+
+
+def _index(kind: str, r: dict, program: dict) -> tuple[str, int]:
+    if r.get("lowered_from") == "push_constant":
+        return "buffer", _storage_end(program)
+    return msl_index(kind, r["slot"])
+
+
 def _entries(program: dict):
     for kind in ("uniform_blocks", "storage_buffers", "textures", "storage_images", "samplers"):
         for r in program.get(kind, []):
@@ -34,7 +47,7 @@ def emit(req: EmitRequest) -> Emitted:
     major, minor = (int(x) for x in version.split(".")[:2])
     ios = bool(getattr(req.options, "msl_ios", False) or opts.get("ios", False))
     user = req.stage_options.get("msl", set())
-    bindings = [(r["set"], r["binding"], msl_index(kind, r["slot"])[1]) for kind, r in _entries(req.program)]
+    bindings = [(r["set"], r["binding"], _index(kind, r, req.program)[1]) for kind, r in _entries(req.program)]
     code, entry = native().spirv_to_msl(
         req.spirv, req.stage, (major, minor), ios,
         fixup_clipspace=req.fixup["z"] == "to_zero_one" or "fixup_clipspace" in user,
@@ -46,15 +59,15 @@ def emit(req: EmitRequest) -> Emitted:
 def binding_table(program: dict, target) -> dict:
     out = {}
     for kind, r in _entries(program):
-        space, index = msl_index(kind, r["slot"])
+        space, index = _index(kind, r, program)
         out[r["name"]] = {space: index}
     return out
 
 
 def vertex_buffer_base(program: dict) -> int:
-    """First [[buffer(N)]] free for vertex buffers."""
-    slots = [UNIFORM_BUFFER_SLOTS + r["slot"] for r in program.get("storage_buffers", [])]
-    return max(slots, default=UNIFORM_BUFFER_SLOTS - 1) + 1
+    """First [[buffer(N)]] free for vertex buffers (after the lowered push constants, if any)."""
+    lowered = any(r.get("lowered_from") == "push_constant" for r in program.get("uniform_blocks", []))
+    return _storage_end(program) + (1 if lowered else 0)
 
 
 def reflection_extras(program: dict) -> dict:

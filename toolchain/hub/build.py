@@ -15,6 +15,7 @@ from ..front.model import ProgramSource, SourceUnit, StageSource
 from .optimize import optimize
 from .passes import Resource, classify_resources, remap_bindings, strip_unused_inputs
 from .lines import declaration_line, first_line
+from .lowering import flat_integer_varyings, parse_spec_value, set_spec_defaults, spec_constants
 from .program import reflect_program
 from .spaces import SAMPLER_BINDING_BASE, SPACE, SPACE_LIMIT
 from .spirv import Module, Op
@@ -78,6 +79,7 @@ def build_hub(unit: SourceUnit, prog: ProgramSource, defines: dict, options: Com
     mods = {stage: Module.from_bytes(b) for stage, b in spv.items()}
     if "vertex" in mods:
         strip_unused_inputs(mods["vertex"])  # attributes never read are in no target and no layout
+    flat = {stage: flat_integer_varyings(m) for stage, m in mods.items()}
     resources = {stage: classify_resources(m) for stage, m in mods.items()}
     slots = _assign_slots(unit, prog, resources)
     if unit.kind == "annotated":
@@ -95,10 +97,43 @@ def build_hub(unit: SourceUnit, prog: ProgramSource, defines: dict, options: Com
                                                        f"{stage} stage: {problem}")
         hub[stage] = data
     reflection = reflect_program(unit, prog, hub, slots, pairs)  # the layout as the source declares it
+    hub = _specialize(prog, hub, reflection, options)
+    lowering = [{"feature": "flat_int_varyings", "name": n, "stage": s, "targets": "all",
+                 "how": "integer varying decorated Flat"} for s, names in flat.items() for n in names]
+    if lowering:
+        reflection["lowering"] = lowering
     if options.optimize in ("O", "Os"):
         hub = {stage: optimize(data, options.optimize, "vulkan" + options.vulkan_version)
                for stage, data in hub.items()}
     return hub, reflection
+
+
+def _specialize(prog: ProgramSource, hub: dict[str, bytes], reflection: dict, options: CompileOptions) -> dict:
+    """Reflect the specialization constants (reflection `spec_constants`) and apply `--spec` defaults."""
+    found: dict[int, dict] = {}
+    for data in hub.values():
+        for sc in spec_constants(Module.from_bytes(data)):
+            found.setdefault(sc["id"], sc)
+    values: dict[int, object] = {}
+    for key, text in (options.spec or {}).items():
+        match = [sc for sc in found.values() if sc["name"] == key or str(sc["id"]) == key.strip()]
+        if not match:
+            known = ", ".join(f"{sc['name'] or '?'} (id {sc['id']})" for sc in found.values()) or "none"
+            raise error("<command line>", 0, 0, f"--spec {key}={text}: program '{prog.name}' has no specialization "
+                                                 f"constant '{key}' (it has: {known})")
+        sc = match[0]
+        try:
+            values[sc["id"]] = parse_spec_value(sc["type"], text)
+        except ValueError as exc:
+            raise error("<command line>", 0, 0, f"--spec {key}={text}: specialization constant '{sc['name']}' "
+                                                 f"is {sc['type']}: {exc}") from None
+    if found:
+        reflection["spec_constants"] = [{**sc, "value": values.get(i, sc["default"]), "frozen": []}
+                                        for i, sc in sorted(found.items())]
+    if not values:
+        return hub
+    env = "vulkan" + options.vulkan_version
+    return {stage: set_spec_defaults(data, values, env) for stage, data in hub.items()}
 
 
 def _hub_binding(kind: str, slot: int) -> tuple[int, int]:

@@ -47,8 +47,8 @@ class EmitContext:
         """(kind, entry) for every resource an entry point uses, in kind then slot order."""
         for kind in RESOURCE_KINDS:
             for r in self.reflection.get(kind, []):
-                if r.get("stages"):
-                    yield kind, r
+                if r.get("stages") and ("targets" not in r or self.target in r["targets"]):
+                    yield kind, r  # (a block lowered from push constants is only its targets' resource)
 
     def stages(self) -> list[str]:
         return [s for s in STAGE_ORDER if s in self.reflection.get("stages", {})]

@@ -312,10 +312,14 @@ class DrawJob:
 
     # -- uniforms
     def uniform_blocks(self) -> list[dict]:
-        return list(self.reflection.get("uniform_blocks", []))
+        """This target's uniform blocks (a block lowered from push constants only for the targets that
+        take it so)."""
+        return [b for b in self.reflection.get("uniform_blocks", [])
+                if "targets" not in b or self.target in b["targets"]]
 
     def push_constant_blocks(self) -> list[dict]:
-        return list(self.reflection.get("push_constants", []))
+        return [p for p in self.reflection.get("push_constants", [])
+                if self.target not in p.get("lowered", {}).get("targets", [])]
 
     def uniform_data(self, t: float) -> dict[str, bytes]:
         """Block name -> std140 bytes for timer value `t` (padded to a multiple of 16)."""
