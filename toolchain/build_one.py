@@ -6,7 +6,11 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import re
+
 from .errors import Diagnostic, PrismError
+
+_STAGE_IN_MESSAGE = re.compile(r"\b(vertex|fragment|compute|geometry)\b")
 
 
 def compile_job(sources: list[str], options) -> object:
@@ -121,10 +125,7 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
     """Compile and write atomically; returns a one-line summary. `codegen`: kinds of uniform-struct
     code to add ("python" -> OUT/MODULE_uniforms.py, "c" -> OUT/MODULE_uniforms.h)."""
     check_outputs(out_dir, depfile)
-    bundle = compile_bundle(sources, options, isolate=isolate)
-    if getattr(options, "msl_check", False):
-        from .back.msl.check import check_bundle
-        check_bundle(bundle)
+    bundle = checked_bundle(sources, options, isolate=isolate)
     files = codegen_files(bundle, codegen) if codegen else None
     try:
         if files:
@@ -137,5 +138,52 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
         raise PrismError(Diagnostic(str(out_dir), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
     n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
     targets = sorted({t for p in bundle.programs.values() for t in p.outputs})
-    return f"prism: {bundle.source}: {len(bundle.programs)} program(s), {n_files} stage files " \
-           f"({', '.join(targets)}) -> {Path(out_dir)}"
+    summary = f"prism: {bundle.source}: {len(bundle.programs)} program(s), {n_files} stage files " \
+              f"({', '.join(targets)}) -> {Path(out_dir)}"
+    if bundle.missing:  # --keep-going: written what compiled; exit 1 with each missing target's error
+        raise PrismError([Diagnostic(m["file"], m["line"], m["col"], m["message"]) for m in bundle.missing]
+                         + [Diagnostic(bundle.source, 0, 0, f"{summary}; missing: "
+                                       f"{', '.join(dict.fromkeys(m['target'] for m in bundle.missing))} "
+                                       f"(listed in manifest.json `missing`)", "note")])
+    return summary
+
+
+def checked_bundle(sources: list[str], options, *, isolate: bool = False):
+    """Compile with every check Prism runs on the outputs (the GLSL re-parse, the MSL clang check).
+    With `options.keep_going`, a compile that fails is retried target by target: the bundle holds the
+    targets that pass, complete, and `missing` lists each other one with its first error."""
+    import dataclasses
+
+    from . import targets as targets_mod
+
+    def one(opts):
+        bundle = compile_bundle(sources, opts, isolate=isolate)
+        if getattr(opts, "msl_check", False):
+            from .back.msl.check import check_bundle
+            check_bundle(bundle)
+        return bundle
+
+    try:
+        return one(options)
+    except PrismError:
+        if not getattr(options, "keep_going", False):
+            raise
+    ok, missing, errors = [], [], []
+    for t in targets_mod.resolve(options.targets):
+        try:
+            one(dataclasses.replace(options, targets=[t.name]))
+            ok.append(t.name)
+        except PrismError as exc:
+            errors += exc.diagnostics
+            first = next((d for d in exc.diagnostics if d.severity == "error"), exc.diagnostics[0])
+            entry = {"target": t.name, "message": first.message, "file": first.file, "line": first.line,
+                     "col": first.col}
+            stage = _STAGE_IN_MESSAGE.search(first.message)
+            if stage:
+                entry["stage"] = stage.group(1)
+            missing.append(entry)
+    if not ok:
+        raise PrismError(errors)
+    bundle = one(dataclasses.replace(options, targets=ok))
+    bundle.missing = missing
+    return bundle

@@ -49,6 +49,8 @@ class Bundle:
     targets: list[str] = field(default_factory=list)  # what was asked for (every program has each)
     unit: Any = None  # the front end's SourceUnit (not serialised)
     warnings: list = field(default_factory=list)
+    # --keep-going: the asked-for targets that did not compile, [{target, stage?, message, file, line, col}]
+    missing: list = field(default_factory=list)
 
     def reflection(self) -> dict:
         """The reflection.json document."""
@@ -66,7 +68,8 @@ class Bundle:
         return {"schema": MANIFEST_SCHEMA, "source": self.source,
                 "source_path": os.path.abspath(self.source), "module": self.module,
                 "targets": list(self.targets), "options": self.options, "versions": self.versions,
-                "dependencies": self.dependencies, "programs": progs}
+                "dependencies": self.dependencies, "programs": progs,
+                **({"missing": list(self.missing)} if self.missing else {})}
 
     def files(self) -> dict[str, bytes]:
         """Every output file, relative path -> content."""

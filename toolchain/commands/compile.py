@@ -20,6 +20,12 @@ def register(sub) -> None:
     opt.add_argument("-O0", dest="optimize", action="store_const", const="O0", help="no optimization (default)")
     p.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]")
     p.add_argument("-I", dest="include_dirs", action="append", default=[], metavar="DIR")
+    p.add_argument("--spec", action="append", default=[], metavar="NAME=VALUE",
+                   help="specialization constant default, by name or constant_id (ID=VALUE); targets that "
+                        "cannot take specialization constants (WGSL) get them frozen to these values")
+    p.add_argument("--keep-going", action="store_true",
+                   help="write every target that compiles, report each that cannot (exit 1); "
+                        "manifest.json `missing` lists them")
     p.add_argument("--allow-include-outside", action="store_true",
                    help="let @include read files outside the source's project (the nearest directory with a pyproject.toml or .git) and the -I directories")
     p.add_argument("--errfmt", choices=["gcc", "msvc", "json"], default="gcc")
@@ -51,6 +57,19 @@ def parse_defines(items: list[str]) -> dict[str, str]:
     return out
 
 
+def parse_spec(items: list[str]) -> dict[str, str]:
+    """`--spec NAME=VALUE` items -> {NAME: VALUE} (a located command-line error without `=`)."""
+    from ..errors import Diagnostic, PrismError
+
+    out = {}
+    for item in items:
+        name, eq, value = item.partition("=")
+        if not eq or not name.strip() or not value.strip():
+            raise PrismError(Diagnostic("<command line>", 0, 0, f"--spec {item}: expected NAME=VALUE or ID=VALUE"))
+        out[name.strip()] = value.strip()
+    return out
+
+
 def run(args: argparse.Namespace) -> int:
     import os
 
@@ -61,6 +80,10 @@ def run(args: argparse.Namespace) -> int:
                    spirv_version=args.spirv_version, vulkan_version=args.vulkan_version,
                    msl_version=args.msl_version, msl_ios=args.msl_ios, msl_check=args.msl_check,
                    gl_uniforms=args.gl_uniforms)
+    if args.spec:
+        options["spec"] = parse_spec(args.spec)
+    if args.keep_going:
+        options["keep_going"] = True
     if args.allow_include_outside:
         options["allow_include_outside"] = True
     sources = args.sources

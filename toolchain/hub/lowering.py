@@ -8,7 +8,8 @@
 - `spec_constants` / `set_spec_defaults` / `freeze_spec_constants`: what a module specializes, the
   `--spec NAME=VALUE` defaults, and freezing every specialization constant to its default value
   (SPIRV-Tools' set-spec-const-default-value, freeze-spec-const and fold-spec-const-op-composite)
-  for targets that cannot take them (`[lowering] spec_constants = "freeze"`).
+  for targets that cannot take them (`[lowering] spec_constants = "freeze"`, or `"unless_array_size"`:
+  kept, unless an array's length is one, e.g. MSL function constants cannot size an array).
 """
 from __future__ import annotations
 
@@ -163,6 +164,12 @@ def spec_constants(mod: Module) -> list[dict]:
     return sorted(out, key=lambda s: s["id"])
 
 
+def spec_sized_arrays(mod: Module) -> bool:
+    """Whether an array type's length is a specialization constant (or an expression of them)."""
+    spec = {i.operands[1] for i in mod.instructions if i.opcode in (_SPEC_TRUE, _SPEC_FALSE, _SPEC_CONSTANT, _SPEC_OP)}
+    return any(i.opcode == Op.TypeArray and i.operands[2] in spec for i in mod.instructions)
+
+
 def has_spec_constants(mod: Module) -> bool:
     return any(i.opcode in (_SPEC_TRUE, _SPEC_FALSE, _SPEC_CONSTANT, _SPEC_OP) for i in mod.instructions)
 
@@ -213,7 +220,8 @@ def lower_for_target(data: bytes, target, env: str) -> tuple[bytes, list[str]]:
     if target.lowers("push_constants") == "uniform_block" and lower_push_constants(mod):
         data = mod.to_bytes()
         done.append("push_constants")
-    if target.lowers("spec_constants") == "freeze" and has_spec_constants(mod):
+    mode = target.lowers("spec_constants")
+    if has_spec_constants(mod) and (mode == "freeze" or (mode == "unless_array_size" and spec_sized_arrays(mod))):
         data = freeze_spec_constants(data, env)
         done.append("spec_constants")
     return data, done
