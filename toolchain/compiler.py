@@ -15,7 +15,7 @@ import re
 from . import _native_loader
 from . import targets as targets_mod
 from ._native_loader import native
-from .back import EmitRequest, emitter
+from .back import CannotExpress, EmitRequest, emitter
 from .bundle import Bundle, ProgramBundle, StageOutput
 from .errors import PrismError, error
 from .front import load_source
@@ -137,6 +137,11 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
             out = mod.emit(req)
         except PrismError:
             raise
+        except CannotExpress as exc:
+            f, ln = declaration_line(st, exc.resource) if exc.resource else (st.file, first_line(st))
+            what = f" ('{exc.resource}', {f}:{ln})" if exc.resource else f" ({stage} stage of program '{prog.name}')"
+            raise error(f, ln, 1, f"target {t.name} cannot express {exc.feature}{what}"
+                                  + (f": {exc.detail}" if exc.detail else "")) from None
         except Exception as exc:  # noqa: BLE001 - library failures become located errors
             msg = str(exc)
             if msg.startswith("not expressible"):

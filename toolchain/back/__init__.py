@@ -39,6 +39,15 @@ class Emitted:
     notes: list[str] = field(default_factory=list)
 
 
+class CannotExpress(Exception):
+    """What a target cannot express: the driver reports "target T cannot express FEATURE ('RESOURCE',
+    FILE:LINE)" at the resource's declaration (feature names: docs/features.md)."""
+
+    def __init__(self, feature: str, resource: str = "", detail: str = ""):
+        super().__init__(f"cannot express {feature}")
+        self.feature, self.resource, self.detail = feature, resource, detail
+
+
 def emitter(name: str) -> ModuleType:
     """The emitter module for a profile's `emitter` name (imported on first use): a module of this
     package, else an importable module of that name (an emitter shipped outside Prism)."""

@@ -8,7 +8,7 @@ import re
 
 from ..hub.passes import clip_space_fixup
 from ..hub.spirv import Module
-from . import EmitRequest, Emitted
+from . import CannotExpress, EmitRequest, Emitted
 from .._native_loader import native
 from .spirv import _resources
 
@@ -31,6 +31,12 @@ def emit(req: EmitRequest) -> Emitted:
         clip_space_fixup(mod, flip_y=req.fixup["flip_y"], z=req.fixup["z"])
         data = mod.to_bytes()
     portable = bool(req.target.options.get("portable", True))
+    if portable:
+        for r in req.program.get("textures", []):
+            if r.get("dim") == "cube" and r.get("arrayed") and req.stage in r.get("stages", []):
+                raise CannotExpress("cube map arrays", r["name"], "Prism's naga validates portable WGSL without "
+                                    "the cube-array capability (WebGPU core has texture_cube_array; wgsl-wgpu "
+                                    "takes it)")
     code = native().spirv_to_wgsl(data, portable)
     if portable:
         for ext in re.findall(r"^\s*enable\s+([\w, ]+);", code, re.M):

@@ -7,7 +7,7 @@ index in reflection's `texture_sampler_pairs`. Uniform block binding points = th
 GLSL 420 the code has no `layout(binding=…)` and the host sets them (pipeline.gl.json says how)."""
 from __future__ import annotations
 
-from . import EmitRequest, Emitted
+from . import CannotExpress, EmitRequest, Emitted
 from .._native_loader import native
 from .gl_uniforms import gl_instance_id
 
@@ -19,14 +19,41 @@ def units(program: dict) -> list[tuple[str, str, int, str]]:
             for i, p in enumerate(program.get("texture_sampler_pairs", []))]
 
 
+# Extensions a GLSL dialect needs for a feature that is core only in later versions:
+# (feature, es) -> (first core version, extension below it, first version the extension exists in).
+_CUBE_ARRAY = {False: (400, "GL_ARB_texture_cube_map_array", 130), True: (320, "GL_EXT_texture_cube_map_array", 310)}
+
+
+def _refuse_or_extensions(req: EmitRequest) -> list[str]:
+    """Raise CannotExpress for what the dialect cannot express; the `#extension` lines it needs."""
+    version, es = dialect(req.target)
+    exts = []
+    for r in req.program.get("textures", []):
+        if r.get("dim") == "cube" and r.get("arrayed") and req.stage in r.get("stages", []):
+            core, ext, since = _CUBE_ARRAY[es]
+            if version < since:
+                raise CannotExpress("cube map arrays", r["name"])
+            if version < core:
+                exts.append(f"#extension {ext} : require")
+    if req.stage != "compute" and version < (310 if es else 430) and any(
+            req.stage in r.get("stages", []) for r in req.program.get("storage_buffers", [])):
+        sb = next(r for r in req.program["storage_buffers"] if req.stage in r.get("stages", []))
+        raise CannotExpress("storage buffers", sb["name"])
+    return list(dict.fromkeys(exts))
+
+
 def emit(req: EmitRequest) -> Emitted:
     opts = req.target.options
+    extensions = _refuse_or_extensions(req)
     user = req.stage_options.get("glsl", set())
     code, _pairs = native().spirv_to_glsl(
         req.spirv, int(opts["version"]), bool(opts.get("es", False)),
         fixup_clipspace=req.fixup["z"] == "to_minus_one_one" or "fixup_clipspace" in user,
         flip_vert_y=req.fixup["flip_y"] or "flip_vert_y" in user,
         units=units(req.program))
+    if extensions:  # right after the #version line
+        head, _, rest = code.partition("\n")
+        code = head + "\n" + "\n".join(extensions) + "\n" + rest
     # gl_InstanceIndex is GL's gl_InstanceID (GL draws with base instance 0, docs/features.md), as
     # sokol-shdc does: no gl_BaseInstanceARB (an extension) and no SPIRV_Cross_BaseInstance uniform.
     code = gl_instance_id(code)
