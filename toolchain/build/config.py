@@ -13,6 +13,11 @@ codegen = ["python", "c"]                # MODULE_uniforms.py / .h in each outpu
 cache = ".prism-cache"                   # default: .prism-cache beside the pyproject
 allow_outside_project = false            # out / cache may then lie outside the pyproject's directory
 spirv_version = "1.3"; vulkan_version = "1.1"; msl_version = "2.1"; msl_ios = false
+keep_going = true                        # write the targets that compile, report the rest (exit 1)
+
+[[tool.prism.targets_for]]               # per-glob target lists: the first entry whose glob matches
+glob = "shaders/compute/**"              # a source's path (relative to the pyproject) gives its targets
+targets = ["spirv", "msl", "wgsl", "essl310"]
 ```
 """
 from __future__ import annotations
@@ -27,7 +32,8 @@ from ..errors import Diagnostic, PrismError
 
 STAGE_SUFFIXES = (".vert", ".frag", ".comp", ".geom")
 KNOWN = {"sources", "targets", "out", "defines", "variants", "include_dirs", "optimize", "codegen", "cache",
-         "spirv_version", "vulkan_version", "msl_version", "msl_ios", "jobs", "allow_outside_project"}
+         "spirv_version", "vulkan_version", "msl_version", "msl_ios", "jobs", "allow_outside_project",
+         "keep_going", "targets_for"}
 
 
 @dataclass
@@ -36,6 +42,7 @@ class Source:
 
     paths: list[str]  # relative to the project root, posix
     name: str  # output sub-path: relative to the glob's base, without suffix
+    targets: list[str] | None = None  # from a matching [[tool.prism.targets_for]] (None: the config's)
 
 
 @dataclass
@@ -56,12 +63,16 @@ class BuildConfig:
     msl_version: str = "2.1"
     msl_ios: bool = False
     jobs: int | None = None
+    keep_going: bool = False
 
-    def options_dict(self) -> dict:
-        """What goes into every cache key besides the variant (CompileOptions.as_dict() minus defines)."""
-        return {"targets": self.targets, "optimize": self.optimize, "include_dirs": list(self.include_dirs),
+    def options_dict(self, source: Source | None = None) -> dict:
+        """What goes into every cache key besides the variant (CompileOptions.as_dict() minus defines);
+        with `source`, its own target list when a [[tool.prism.targets_for]] entry gives one."""
+        targets = source.targets if source is not None and source.targets is not None else self.targets
+        return {"targets": targets, "optimize": self.optimize, "include_dirs": list(self.include_dirs),
                 "spirv_version": self.spirv_version, "vulkan_version": self.vulkan_version,
-                "msl_version": self.msl_version, "msl_ios": self.msl_ios, "codegen": list(self.codegen)}
+                "msl_version": self.msl_version, "msl_ios": self.msl_ios, "codegen": list(self.codegen),
+                **({"keep_going": True} if self.keep_going else {})}
 
 
 def _err(path: Path, msg: str) -> PrismError:
@@ -149,8 +160,12 @@ def load(pyproject: str | os.PathLike | None = None, *, table: dict | None = Non
     if out == cache or _within(out, cache) or _within(cache, out):
         raise _err(path, f"[tool.prism] out and cache must be separate directories (got '{table.get('out')}' "
                          f"and '{table.get('cache')}')")
+    keep_going = table.get("keep_going", False)
+    if not isinstance(keep_going, bool):
+        raise _err(path, "[tool.prism] keep_going must be true or false")
+    sources = apply_targets_for(expand_sources(root, patterns, path), table.get("targets_for", []), path)
     cfg = BuildConfig(
-        root=root, pyproject=path, sources=expand_sources(root, patterns, path),
+        root=root, pyproject=path, sources=sources, keep_going=keep_going,
         targets=list(targets) if targets else None,
         out=out, cache=cache,
         defines=_str_map(table.get("defines", {}) or {}, path, "defines"), variants=var,
@@ -211,3 +226,48 @@ def expand_sources(root: Path, patterns: list[str], path: Path) -> list[Source]:
     if not out:
         raise _err(path, f"[tool.prism] sources: no file matches {', '.join(patterns)}")
     return out
+
+
+def _glob_regex(pattern: str):
+    """A glob over posix paths as a regex: `**` any number of directories, `*` and `?` within one."""
+    import re
+
+    out, i = "", 0
+    while i < len(pattern):
+        if pattern.startswith("**/", i):
+            out, i = out + "(?:.*/)?", i + 3
+        elif pattern.startswith("**", i):
+            out, i = out + ".*", i + 2
+        elif pattern[i] == "*":
+            out, i = out + "[^/]*", i + 1
+        elif pattern[i] == "?":
+            out, i = out + "[^/]", i + 1
+        else:
+            out, i = out + re.escape(pattern[i]), i + 1
+    return re.compile(out + r"\Z")
+
+
+def apply_targets_for(sources: list[Source], entries, path: Path) -> list[Source]:
+    """Give each source the targets of the first [[tool.prism.targets_for]] entry whose glob matches one
+    of its paths (relative to the pyproject, posix)."""
+    if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
+        raise _err(path, "[tool.prism] targets_for must be an array of tables "
+                         "([[tool.prism.targets_for]] glob = \"…\" targets = [\"…\"])")
+    rules = []
+    for k, e in enumerate(entries):
+        extra = sorted(set(e) - {"glob", "targets"})
+        globs = [e["glob"]] if isinstance(e.get("glob"), str) else e.get("glob")
+        targets = e.get("targets")
+        if isinstance(targets, str):
+            targets = [t.strip() for t in targets.split(",") if t.strip()]
+        if extra or not globs or not all(isinstance(g, str) and g for g in globs) or not targets \
+                or not all(isinstance(t, str) for t in targets):
+            raise _err(path, f"[tool.prism] targets_for[{k}] must have glob = \"PATTERN\" (or a list) and "
+                             f"targets = [\"TARGET\", …]" + (f" (unknown key '{extra[0]}')" if extra else ""))
+        rules.append(([_glob_regex(g) for g in globs], list(targets)))
+    for src in sources:
+        for regexes, targets in rules:
+            if any(r.match(p) for r in regexes for p in src.paths):
+                src.targets = targets
+                break
+    return sources

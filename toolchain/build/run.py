@@ -90,11 +90,16 @@ def _stats_match(out_dir: Path, recorded: dict) -> bool:
 
 def _build_job(paths, opts: dict, codegen, out_dir: str, cache_root: str, ik: str, root: str) -> dict:
     """In a worker: compile one (source, variant), store the pack, sync the output directory."""
-    from ..build_one import compile_job, output_files
+    from ..build_one import checked_bundle, output_files
+    from ..errors import Diagnostic, PrismError
     from ..options import CompileOptions
 
-    bundle = compile_job(list(paths), CompileOptions(**opts))
+    # keep_going: the targets that compile are written; the unit still fails (and is not cached)
+    bundle = checked_bundle(list(paths), CompileOptions(**opts, msl_check=False))
     files = output_files(bundle, codegen)
+    if bundle.missing:
+        write_tree(Path(out_dir), files)
+        raise PrismError([Diagnostic(m["file"], m["line"], m["col"], m["message"]) for m in bundle.missing])
     root_p = Path(root)
     deps = [_rel(d, root_p) for d in bundle.dependencies]
     ck = Cache.content_key(ik, hash_deps(deps, root_p, {}))
@@ -112,9 +117,9 @@ def _build_job(paths, opts: dict, codegen, out_dir: str, cache_root: str, ik: st
 def plan(cfg: BuildConfig, cache: Cache) -> list[Unit]:
     stamp = toolchain_stamp()
     versions = cache.tool_versions(stamp)
-    options = cfg.options_dict()
     units = []
     for src in cfg.sources:
+        options = cfg.options_dict(src)
         for var in permutations(cfg.variants):
             out_dir = cfg.out / src.name / variant_key(var) if var else cfg.out / src.name
             defines = {**cfg.defines, **var}
@@ -253,11 +258,11 @@ def _compile_all(cfg: BuildConfig, cache: Cache, todo: list[Unit], jobs, res: Bu
     except ImportError:
         pass
     by_key = {u.key: u for u in todo}
-    opts = cfg.options_dict()
-    codegen = opts.pop("codegen")
+    codegen = list(cfg.codegen)
     work = []
     for u in todo:
-        o = {**opts, "defines": u.defines}
+        o = {**cfg.options_dict(u.source), "defines": u.defines}
+        o.pop("codegen")
         work.append((u.key, (u.source.paths, o, codegen, str(u.out_dir), str(cache.root), u.ik, str(cfg.root))))
     workers = max(1, int(jobs) if jobs else default_jobs())
     bar = _progress(len(work), show_progress)
