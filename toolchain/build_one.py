@@ -183,7 +183,7 @@ def checked_bundle(sources: list[str], options, *, isolate: bool = False):
                 entry["stage"] = stage.group(1)
             missing.append(entry)
     if not ok:
-        raise PrismError(errors)
+        raise PrismError(list(dict.fromkeys(errors)))  # (one error common to every target, once)
     bundle = one(dataclasses.replace(options, targets=ok))
     bundle.missing = missing
     return bundle

@@ -153,6 +153,10 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
                 block, member = packing.groups()
                 loose = {u["name"]: u for u in (prog.glstyle or {}).get("uniforms", [])}
                 f, ln = (loose[member]["_where"][:2] if member in loose else declaration_line(st, block))
+                if any(p["name"] == block for p in view.get("push_constants", [])):
+                    raise error(f, ln, 1, f"target {t.name} cannot express the std430 layout of push constants "
+                                          f"('{block}' member '{member}': {t.name} takes push constants as a "
+                                          f"cbuffer, whose packing cannot put it at its std430 offset)") from None
                 raise error(f, ln, 1, f"target {t.name} cannot express the std140 layout of uniform block "
                                       f"'{block}' member '{member}' (neither HLSL's cbuffer packing nor "
                                       f"packoffset puts it at its std140 offset; SPIRV-Cross: {msg})") from None

@@ -385,6 +385,10 @@ def vertex_source(st: StageText) -> tuple[StageSource, dict[tuple[str, str], tup
     return finish(st, _rewrite(st.text, inserts)), outputs
 
 
+def _integer_sig(sig: str) -> bool:
+    return sig.startswith(("int", "uint", "ivec", "uvec"))
+
+
 def fragment_source(st: StageText, vs_outputs, program: str) -> StageSource:
     inserts = []
     for d in (d for d in st.iface.decls if d.storage == "in"):
@@ -405,7 +409,9 @@ def fragment_source(st: StageText, vs_outputs, program: str) -> StageSource:
                 msg = (f"fragment input '{d.name}' type {d.type_sig} does not match vertex output type "
                        f"{vd.type_sig} in program '{program}'")
             raise error(f, l, c, msg)
-        if vd.interp != d.interp:
+        if vd.interp != d.interp and not (_integer_sig(d.type_sig) and "smooth" in (vd.interp, d.interp)
+                                           and "flat" in (vd.interp, d.interp)):
+            # (an integer varying is flat whatever it says: the hub decorates it Flat on both sides)
             f, l, c = st.iface.where(d.name_offset)
             raise error(f, l, c, f"fragment {what} '{d.name}' is {d.interp} but the vertex output is "
                                  f"{vd.interp} in program '{program}'")

@@ -1,0 +1,14 @@
+// feature: push_constants, compute, storage_buffers
+// cannot: glsl330 compute
+// cannot: essl300 compute
+// A compute shader whose element count and scale are push constants.
+#version 450
+layout(local_size_x = 64) in;
+layout(std430, set = 0, binding = 0) buffer Values { float values[]; } data;
+layout(push_constant) uniform Params { uint count; float scale; } params;
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i < params.count) {
+        data.values[i] *= params.scale;
+    }
+}

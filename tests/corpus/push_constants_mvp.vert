@@ -1,0 +1,13 @@
+// feature: push_constants
+// A Vulkan-sample-style vertex shader: model-view-projection in a push-constant block.
+#version 450
+layout(location = 0) in vec3 inPos;
+layout(location = 1) in vec3 inColor;
+layout(location = 0) out vec3 outColor;
+layout(push_constant) uniform PushConsts {
+    mat4 mvp;
+} pushConsts;
+void main() {
+    outColor = inColor;
+    gl_Position = pushConsts.mvp * vec4(inPos, 1.0);
+}
