@@ -26,6 +26,14 @@ def native():
     return n()
 
 
+def valid_reflection(doc: dict) -> dict:
+    """The reflection document, checked against toolchain/schemas/reflection.schema.json."""
+    import jsonschema
+    schema = json.loads((ROOT / "toolchain" / "schemas" / "reflection.schema.json").read_text())
+    jsonschema.Draft202012Validator(schema).validate(doc)
+    return doc
+
+
 def compile_ok(tmp_path: Path, *names: str, targets: str = ALL, extra=()) -> dict:
     """Copy corpus/data files into tmp_path, compile them there (relative paths), return reflection."""
     for n in names:
@@ -33,7 +41,7 @@ def compile_ok(tmp_path: Path, *names: str, targets: str = ALL, extra=()) -> dic
         shutil.copy(src, tmp_path / n)
     r = prism("compile", *names, "-o", "out", "--targets", targets, *extra, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    return json.loads((tmp_path / "out" / "reflection.json").read_text())
+    return valid_reflection(json.loads((tmp_path / "out" / "reflection.json").read_text()))
 
 
 def program(refl: dict) -> dict:
@@ -67,6 +75,10 @@ def test_push_constants_lowered_to_uniform_block(tmp_path):
     assert set(block["targets"]) == {"glsl330", "glsl450", "essl300", "essl310", "wgsl", "wgsl-wgpu", "msl"}
     pc = refl["push_constants"][0]
     assert pc["lowered"]["targets"] == block["targets"] and pc["stages"] == ["vertex", "fragment"]
+    import jsonschema
+    bad = {"programs": {"p": {**refl, "push_constants": [{**pc, "lowered": {**pc["lowered"], "to": "ubo"}}]}}}
+    with pytest.raises(jsonschema.ValidationError):  # the schema is a real check
+        valid_reflection({**json.loads((tmp_path / "out" / "reflection.json").read_text()), **bad})
     # SPIR-V and HLSL keep push constants: the Vulkan descriptor has a push-constant range, no binding 8
     vk = json.loads((tmp_path / "out" / "push_cube" / "pipeline.vulkan.json").read_text())
     assert vk["pushConstantRanges"] and vk["pushConstantRanges"][0]["size"] == pc["size"]
