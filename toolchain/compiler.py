@@ -22,7 +22,8 @@ from .front import load_source
 from .front.model import ProgramSource, SourceUnit
 from .hub.build import build_hub
 from .hub.lines import declaration_line, first_line
-from .hub.lowering import lower_for_target, note_lowered_push_constants, std140_violation, target_view
+from .hub.lowering import (lower_for_target, merge_lowered, note_lowered_push_constants, std140_violation,
+                           target_view)
 from .options import CompileOptions
 from .pipeline import attach_descriptors
 
@@ -85,6 +86,7 @@ def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, optio
         else:  # another variant of the same program: same resources, more targets
             bundle.reflection["bindings"].update(reflection["bindings"])
             bundle.reflection["clip_space"].update(reflection["clip_space"])
+            merge_lowered(bundle.reflection, reflection)
     bundle.reflection["pipeline"] = [
         {"key": p.key, "value": p.value, "file": p.file, "line": p.line, "col": p.col} for p in prog.pipeline]
     return bundle

@@ -257,3 +257,27 @@ def target_view(reflection: dict, target: str) -> dict:
     view["push_constants"] = [p for p in reflection.get("push_constants", [])
                               if target not in p.get("lowered", {}).get("targets", [])]
     return view
+
+
+def merge_lowered(into: dict, other: dict) -> None:
+    """Fold what `other` (the reflection of another macro variant of the same program, for other
+    targets) says was lowered into `into`: lowered uniform blocks, push-constant and spec-constant targets."""
+    for block in other.get("uniform_blocks", []):
+        if block.get("lowered_from") != "push_constant":
+            continue
+        mine = next((b for b in into["uniform_blocks"] if b.get("lowered_from") == "push_constant"
+                     and b["name"] == block["name"]), None)
+        if mine is None:
+            into["uniform_blocks"].append(block)
+        else:
+            mine["targets"] += [t for t in block["targets"] if t not in mine["targets"]]
+    for key, field in (("push_constants", "lowered"), ("spec_constants", None)):
+        for item in other.get(key, []):
+            mine = next((i for i in into.get(key, []) if i["name"] == item["name"]), None)
+            if mine is None:
+                continue
+            if field is None:
+                mine["frozen"] += [t for t in item["frozen"] if t not in mine["frozen"]]
+            elif field in item:
+                low = mine.setdefault(field, {**item[field], "targets": []})
+                low["targets"] += [t for t in item[field]["targets"] if t not in low["targets"]]
