@@ -39,7 +39,8 @@ def compile_ok(tmp_path: Path, *names: str, targets: str = ALL, extra=()) -> dic
     for n in names:
         src = CORPUS / n if (CORPUS / n).exists() else DATA / n
         shutil.copy(src, tmp_path / n)
-    r = prism("compile", *names, "-o", "out", "--targets", targets, *extra, cwd=tmp_path)
+    r = prism("compile", *(names or [p.name for p in tmp_path.iterdir() if p.is_file()]), "-o", "out",
+              "--targets", targets, *extra, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     return valid_reflection(json.loads((tmp_path / "out" / "reflection.json").read_text()))
 
@@ -326,3 +327,17 @@ def test_corpus_file_reaches_every_target_it_does_not_refuse(tmp_path, name):
     for t, m in missing.items():
         assert m["message"].startswith(f"target {t} cannot express ") and m["file"] == name and m["line"] >= 1
     assert (r.returncode == 1) == bool(cannot)
+
+
+def test_lowering_recorded_across_target_macro_variants(tmp_path):
+    """A source with PRISM_<TARGET> macros compiles once per target: the reflection still lists every
+    target that took the push constants as a uniform block."""
+    (tmp_path / "pcm.vert").write_text(
+        "#version 450\nlayout(location=0) in vec3 pos;\n"
+        "layout(push_constant) uniform PushConsts { mat4 mvp; } pc;\n"
+        "void main() {\n#ifdef PRISM_WGSL\n  gl_Position = pc.mvp * vec4(pos, 1.0);\n#else\n"
+        "  gl_Position = pc.mvp * vec4(pos * 2.0, 1.0);\n#endif\n}\n")
+    refl = program(compile_ok(tmp_path, targets="spirv,wgsl,glsl330,msl"))
+    assert refl["uniform_blocks"][0]["targets"] == ["wgsl", "glsl330", "msl"]
+    assert refl["push_constants"][0]["lowered"]["targets"] == ["wgsl", "glsl330", "msl"]
+    assert refl["bindings"]["spirv"] == {} and refl["bindings"]["wgsl"]["PushConsts"] == {"group": 0, "binding": 8}
