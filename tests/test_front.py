@@ -417,17 +417,20 @@ def test_fs_input_interpolation_mismatch(tmp_path):
     p = write(tmp_path, "i.glsl", """
         @vs vs
         in vec4 pos;
-        flat out int v_id;
-        void main() { gl_Position = pos; v_id = 1; }
+        flat out float v_id;
+        void main() { gl_Position = pos; v_id = 1.0; }
         @end
         @fs fs
-        in int v_id;
+        in float v_id;
         out vec4 c;
         void main() { c = vec4(v_id); }
         @end
         @program prog vs fs
     """)
-    assert fails(p) == (str(p), 7, 8, "fragment input 'v_id' is smooth but the vertex output is flat in program 'prog'")
+    assert fails(p) == (str(p), 7, 10, "fragment input 'v_id' is smooth but the vertex output is flat in program 'prog'")
+    # an integer varying is flat whatever it says (the hub decorates it Flat; docs/features.md)
+    q = write(tmp_path, "j.glsl", p.read_text().replace("float", "int").replace("1.0", "1"))
+    load_source(q)
 
 
 def test_fs_block_mismatch(tmp_path):
