@@ -10,6 +10,8 @@ from pathlib import Path
 
 from .errors import Diagnostic, InternalError, PrismError
 
+_STAGE_IN_MESSAGE = re.compile(r"\b(vertex|fragment|compute|geometry)\b")
+
 
 def compile_job(sources: list[str], options) -> object:
     """One compile (a picklable job for the worker pool)."""
@@ -182,10 +184,7 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
     from .build.compile_cache import summary_line
 
     check_outputs(out_dir, depfile)
-    bundle = compile_bundle(sources, options, isolate=isolate)
-    if getattr(options, "msl_check", False) and any("msl" in p.outputs for p in bundle.programs.values()):
-        from .back.msl.check import check_bundle
-        check_bundle(bundle)
+    bundle = checked_bundle(sources, options, isolate=isolate)
     files = output_files(bundle, codegen)
     try:
         write_files(out_dir, files)
@@ -193,13 +192,19 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
             write_depfile(depfile, out_dir, bundle.dependencies)
     except OSError as exc:
         raise PrismError(Diagnostic(str(out_dir), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
-    if cache:
+    if cache and not bundle.missing:  # a partial (--keep-going) output is no result to answer again
         from .build import compile_cache
 
         compile_cache.store(compile_cache.Cache(Path(cache[0])), cache[1], bundle, files)
     n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
     targets = {t for p in bundle.programs.values() for t in p.outputs}
-    return summary_line(bundle.source, len(bundle.programs), n_files, targets, out_dir, bundle.warnings)
+    summary = summary_line(bundle.source, len(bundle.programs), n_files, targets, out_dir, bundle.warnings)
+    if bundle.missing:  # --keep-going: written what compiled; exit 1 with each missing target's error
+        raise PrismError([Diagnostic(m["file"], m["line"], m["col"], m["message"]) for m in bundle.missing]
+                         + [Diagnostic(bundle.source, 0, 0, f"{summary.splitlines()[-1]}; missing: "
+                                       f"{', '.join(dict.fromkeys(m['target'] for m in bundle.missing))} "
+                                       f"(listed in manifest.json `missing`)", "note")])
+    return summary
 
 
 def compile_to_file(sources: list[str], out_file: str, options, *, depfile: str | None = None,
@@ -228,3 +233,44 @@ def compile_to_file(sources: list[str], out_file: str, options, *, depfile: str 
     except OSError as exc:
         raise PrismError(Diagnostic(str(out_file), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
     return f"prism: {bundle.source}: {out.stage} stage ({out.target}, entry point {out.entry}) -> {out_file}"
+
+
+def checked_bundle(sources: list[str], options, *, isolate: bool = False):
+    """Compile with every check Prism runs on the outputs (the GLSL re-parse, the MSL clang check).
+    With `options.keep_going`, a compile that fails is retried target by target: the bundle holds the
+    targets that pass, complete, and `missing` lists each other one with its first error."""
+    import dataclasses
+
+    from . import targets as targets_mod
+
+    def one(opts):
+        bundle = compile_bundle(sources, opts, isolate=isolate)
+        if getattr(opts, "msl_check", False) and any("msl" in p.outputs for p in bundle.programs.values()):
+            from .back.msl.check import check_bundle
+            check_bundle(bundle)
+        return bundle
+
+    try:
+        return one(options)
+    except PrismError:
+        if not getattr(options, "keep_going", False):
+            raise
+    ok, missing, errors = [], [], []
+    for t in targets_mod.resolve(options.targets):
+        try:
+            one(dataclasses.replace(options, targets=[t.name]))
+            ok.append(t.name)
+        except PrismError as exc:
+            errors += exc.diagnostics
+            first = next((d for d in exc.diagnostics if d.severity == "error"), exc.diagnostics[0])
+            entry = {"target": t.name, "message": first.message, "file": first.file, "line": first.line,
+                     "col": first.col}
+            stage = _STAGE_IN_MESSAGE.search(first.message)
+            if stage:
+                entry["stage"] = stage.group(1)
+            missing.append(entry)
+    if not ok:
+        raise PrismError(list(dict.fromkeys(errors)))  # (one error common to every target, once)
+    bundle = one(dataclasses.replace(options, targets=ok))
+    bundle.missing = missing
+    return bundle

@@ -60,6 +60,8 @@ class Bundle:
     # descriptors every target uses; "targets" = per target, its emission and post-checks (and its
     # own hub when the source branches on target macros)
     timings_ms: dict = field(default_factory=dict)
+    # --keep-going: the asked-for targets that did not compile, [{target, stage?, message, file, line, col}]
+    missing: list = field(default_factory=list)
 
     def reflection(self) -> dict:
         """The reflection.json document."""
@@ -77,7 +79,8 @@ class Bundle:
         return {"schema": MANIFEST_SCHEMA, "source": self.source,
                 "source_path": os.path.abspath(self.source), "module": self.module,
                 "targets": list(self.targets), "options": self.options, "versions": self.versions,
-                "dependencies": self.dependencies, "programs": progs}
+                "dependencies": self.dependencies, "programs": progs,
+                **({"missing": list(self.missing)} if self.missing else {})}
 
     def files(self) -> dict[str, bytes]:
         """Every output file, relative path -> content."""

@@ -17,7 +17,7 @@ import time
 from . import _native_loader
 from . import targets as targets_mod
 from ._native_loader import native
-from .back import EmitRequest, emitter
+from .back import CannotExpress, EmitRequest, emitter
 from .bundle import Bundle, ProgramBundle, StageOutput
 from .errors import PrismError, error
 from .front import load_source
@@ -26,6 +26,8 @@ from .front.reading import STDIN, provide
 from .hub.build import build_hub
 from .hub.features import drop_writes, refuse
 from .hub.lines import declaration_line, first_line
+from .hub.lowering import (lower_for_target, merge_lowered, note_lowered_push_constants, std140_violation,
+                           target_view)
 from .options import CompileOptions
 from .pipeline import attach_descriptors
 
@@ -114,9 +116,40 @@ def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, optio
         else:  # another variant of the same program: same resources, more targets
             bundle.reflection["bindings"].update(reflection["bindings"])
             bundle.reflection["clip_space"].update(reflection["clip_space"])
+            merge_lowered(bundle.reflection, reflection)
     bundle.reflection["pipeline"] = [
         {"key": p.key, "value": p.value, "file": p.file, "line": p.line, "col": p.col} for p in prog.pipeline]
     return bundle
+
+
+def _lower_for_target(prog, t, hub: dict[str, bytes], reflection: dict, options) -> dict[str, bytes]:
+    """The hub SPIR-V as target `t` takes it: push constants as a uniform block, specialization constants
+    frozen (its profile's `[lowering]`); reflection says what was lowered for which target."""
+    env = "vulkan" + options.vulkan_version
+    out = {}
+    for stage, data in hub.items():
+        if "push_constants" in (lowered := lower_for_target(data, t, env))[1]:
+            for pc in reflection.get("push_constants", []):
+                bad = std140_violation(pc["members"])
+                if bad is not None:
+                    st = prog.stages[(pc.get("stages") or [stage])[0]]
+                    f, ln = declaration_line(st, pc["name"])
+                    raise error(f, ln, 1, f"target {t.name} cannot express the std430 layout of push constants "
+                                          f"('{pc['name']}' member '{bad[0]}': {bad[1]}; {t.name} takes push "
+                                          f"constants as a std140 uniform buffer)")
+            note_lowered_push_constants(reflection, t.name)
+        if "spec_constants" in lowered[1]:
+            for sc in reflection.get("spec_constants", []):
+                if t.name not in sc["frozen"]:
+                    sc["frozen"].append(t.name)
+        if lowered[1]:
+            problem = native().spirv_validate(lowered[0], env)
+            if problem:
+                st = prog.stages[stage]
+                raise error(st.file, first_line(st), 1, f"internal error: spirv-val rejected the {stage} SPIR-V "
+                                                        f"lowered for {t.name}: {problem}")
+        out[stage] = lowered[0]
+    return out
 
 
 def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options, bundle: ProgramBundle) -> None:
@@ -125,6 +158,8 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
              "z": None if src["z"] == t.clip_space.get("z", src["z"]) else
              ("to_zero_one" if t.clip_space["z"] == "0..1" else "to_minus_one_one")}
     mod = emitter(t.emitter)
+    hub = _lower_for_target(prog, t, hub, reflection, options)
+    view = target_view(reflection, t.name)
     for stage, spv in hub.items():
         st = prog.stages[stage]
         _native_loader.at(prog, stage)
@@ -136,12 +171,17 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
         refuse(t, st, spv)  # what the profile says it cannot express: Prism's sentence, before any library
         spv, dropped = drop_writes(t, st, spv)  # what it ignores anyway (gl_PointSize): dropped, with a warning
         bundle.warnings.extend(w for w in dropped if w not in bundle.warnings)
-        req = EmitRequest(target=t, stage=stage, spirv=spv, program=reflection, fixup=fixup,
+        req = EmitRequest(target=t, stage=stage, spirv=spv, program=view, fixup=fixup,
                           stage_options=st.options, options=options)
         try:
             out = mod.emit(req)
         except PrismError:
             raise
+        except CannotExpress as exc:
+            f, ln = declaration_line(st, exc.resource) if exc.resource else (st.file, first_line(st))
+            what = f" ('{exc.resource}', {f}:{ln})" if exc.resource else f" ({stage} stage of program '{prog.name}')"
+            raise error(f, ln, 1, f"target {t.name} cannot express {exc.feature}{what}"
+                                  + (f": {exc.detail}" if exc.detail else "")) from None
         except Exception as exc:  # noqa: BLE001 - library failures become located errors
             msg = str(exc)
             if msg.startswith("not expressible"):
@@ -153,6 +193,10 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
                 block, member = packing.groups()
                 loose = {u["name"]: u for u in (prog.glstyle or {}).get("uniforms", [])}
                 f, ln = (loose[member]["_where"][:2] if member in loose else declaration_line(st, block))
+                if any(p["name"] == block for p in view.get("push_constants", [])):
+                    raise error(f, ln, 1, f"target {t.name} cannot express the std430 layout of push constants "
+                                          f"('{block}' member '{member}': {t.name} takes push constants as a "
+                                          f"cbuffer, whose packing cannot put it at its std430 offset)") from None
                 raise error(f, ln, 1, f"target {t.name} cannot express the std140 layout of uniform block "
                                       f"'{block}' member '{member}' (neither HLSL's cbuffer packing nor "
                                       f"packoffset puts it at its std140 offset; SPIRV-Cross: {msg})") from None
@@ -160,9 +204,9 @@ def _emit_target(unit, prog, t, hub: dict[str, bytes], reflection: dict, options
         bundle.outputs.setdefault(t.name, {})[stage] = StageOutput(
             target=t.name, stage=stage, code=out.code, entry=out.entry,
             file=t.file_name(prog.name, stage))
-    reflection["bindings"][t.name] = mod.binding_table(reflection, t)
+    reflection["bindings"][t.name] = mod.binding_table(view, t)
     if hasattr(mod, "reflection_extras"):
-        reflection.update(mod.reflection_extras(reflection))
+        reflection.update(mod.reflection_extras(view))
     # Two y mirrors cancel: the target's NDC convention vs the source's, and a flip in the code (Prism's
     # fix-up, or the user's @glsl_options/@msl_options/@hlsl_options flip_vert_y). A mirrored image needs the opposite
     # front face in the descriptors.

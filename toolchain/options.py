@@ -26,6 +26,11 @@ class CompileOptions:
     allow_include_outside: bool = False  # @include may read outside the source's project and -I dirs
     stage: str | None = None  # `-S`: the one source is a Vulkan GLSL stage file of this stage, whatever its suffix
     stdin: str | None = None  # the text of the source `<stdin>` (`prism compile -`); not part of as_dict()
+    # --spec NAME=VALUE / ID=VALUE: specialization-constant defaults (every target); targets that cannot
+    # take specialization constants get them frozen to these values (docs/features.md)
+    spec: dict[str, str] = field(default_factory=dict)
+    # --keep-going: write every target that compiles; the manifest's `missing` lists the others
+    keep_going: bool = False
 
     def as_dict(self) -> dict:
         return {"targets": self.targets, "optimize": self.optimize, "defines": dict(self.defines),
@@ -33,4 +38,6 @@ class CompileOptions:
                 "vulkan_version": self.vulkan_version, "msl_version": self.msl_version, "msl_ios": self.msl_ios,
                 "gl_uniforms": self.gl_uniforms,
                 **({"allow_include_outside": True} if self.allow_include_outside else {}),
-                **({"stage": self.stage} if self.stage else {})}
+                **({"stage": self.stage} if self.stage else {}),
+                **({"spec": dict(self.spec)} if self.spec else {}),
+                **({"keep_going": True} if self.keep_going else {})}

@@ -34,13 +34,20 @@ class Target:
     sokol_define: str = ""
     target_env: tuple[str, ...] = ()  # `prism compile --target-env` names that select this target
     file_tag: str = ""  # in output names PROGRAM.STAGE[.TAG].EXT: "" when the extension alone names the target
+    cannot: dict = field(default_factory=dict)  # feature key (toolchain.hub.features) -> why, `[cannot]`
+    drop: dict = field(default_factory=dict)    # feature key -> why its writes are dropped, `[drop]`
+    # What the hub lowers for this target (`[lowering]` of the profile, docs/features.md):
+    # push_constants = "native" | "uniform_block" (the default), spec_constants = "native" (default) | "freeze"
+    lowering: dict = field(default_factory=dict)
 
     def file_name(self, program: str, stage: str) -> str:
         """The output file of one stage: `PROGRAM.STAGE[.TAG].EXT` (`cube.vert.spv`, `cube.frag.glsl330.glsl`)."""
         tag = f".{self.file_tag}" if self.file_tag else ""
         return f"{program}.{STAGE_ABBREVIATIONS.get(stage, stage)}{tag}.{self.extension}"
-    cannot: dict = field(default_factory=dict)  # feature key (toolchain.hub.features) -> why, `[cannot]`
-    drop: dict = field(default_factory=dict)    # feature key -> why its writes are dropped, `[drop]`
+
+    def lowers(self, feature: str) -> str:
+        """How this target takes `feature` ("push_constants", "spec_constants")."""
+        return self.lowering.get(feature, {"push_constants": "uniform_block", "spec_constants": "native"}[feature])
 
     @property
     def define(self) -> str:
@@ -67,6 +74,7 @@ def _load(directory: str) -> dict[str, Target]:
             sokol_define=data.get("sokol_define", ""), target_env=tuple(data.get("target_env", ())),
             file_tag=str(data.get("file_tag", "" if data["name"] == data["extension"] else data["name"])),
             cannot=dict(data.get("cannot", {})), drop=dict(data.get("drop", {})),
+            lowering=dict(data.get("lowering", {})),
         )
         out[t.name] = t
     names: dict[tuple[str, str], str] = {}

@@ -14,7 +14,7 @@ and optionally (the compile driver calls these hooks; it never names an emitter)
 """
 from __future__ import annotations
 
-_EMIT = ("EmitRequest", "Emitted", "emitter")  # defined in `toolchain.back.emit`, loaded on first use
+_EMIT = ("EmitRequest", "Emitted", "CannotExpress", "emitter")  # defined in `toolchain.back.emit`, loaded on first use
 # (a module of this package, e.g. back.msl.clang for Prism's cache directory, loads without dataclasses)
 
 

@@ -1,4 +1,4 @@
-"""What the driver hands an emitter and gets back (`EmitRequest`, `Emitted`), and `emitter(name)`: the
+"""What the driver hands an emitter and gets back (`EmitRequest`, `Emitted`, `CannotExpress`), and `emitter(name)`: the
 module of a target profile's `emitter` key (see the package docstring for the hooks it may have)."""
 from __future__ import annotations
 
@@ -27,6 +27,15 @@ class Emitted:
     code: str | bytes
     entry: str
     notes: list[str] = field(default_factory=list)
+
+
+class CannotExpress(Exception):
+    """What a target cannot express: the driver reports "target T cannot express FEATURE ('RESOURCE',
+    FILE:LINE)" at the resource's declaration (feature names: docs/features.md)."""
+
+    def __init__(self, feature: str, resource: str = "", detail: str = ""):
+        super().__init__(f"cannot express {feature}")
+        self.feature, self.resource, self.detail = feature, resource, detail
 
 
 def emitter(name: str) -> ModuleType:

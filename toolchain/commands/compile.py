@@ -70,6 +70,12 @@ def register(sub) -> None:
     p.add_argument("-I", dest="include_dirs", action="append", default=[], metavar="DIR",
                    help="search DIR for @include / #include files (after the including file's directory); "
                         "repeatable")
+    p.add_argument("--spec", action="append", default=[], metavar="NAME=VALUE",
+                   help="specialization constant default, by name or constant_id (ID=VALUE); targets that "
+                        "cannot take specialization constants (WGSL) get them frozen to these values")
+    p.add_argument("--keep-going", action="store_true",
+                   help="write every target that compiles, report each that cannot (exit 1); "
+                        "manifest.json `missing` lists them")
     p.add_argument("--allow-include-outside", action="store_true",
                    help="let @include read files outside the source's project (the nearest directory with a pyproject.toml or .git) and the -I directories")
     add_diagnostic_options(p)
@@ -191,6 +197,19 @@ def read_stdin() -> str:
     return text
 
 
+def parse_spec(items: list[str]) -> dict[str, str]:
+    """`--spec NAME=VALUE` items -> {NAME: VALUE} (a located command-line error without `=`)."""
+    from ..errors import Diagnostic, PrismError
+
+    out = {}
+    for item in items:
+        name, eq, value = item.partition("=")
+        if not eq or not name.strip() or not value.strip():
+            raise PrismError(Diagnostic("<command line>", 0, 0, f"--spec {item}: expected NAME=VALUE or ID=VALUE"))
+        out[name.strip()] = value.strip()
+    return out
+
+
 def run(args: argparse.Namespace) -> int:
     import os
 
@@ -200,6 +219,10 @@ def run(args: argparse.Namespace) -> int:
                    spirv_version=spirv_version, vulkan_version=vulkan_version,
                    msl_version=args.msl_version, msl_ios=args.msl_ios, msl_check=args.msl_check,
                    gl_uniforms=args.gl_uniforms)
+    if args.spec:
+        options["spec"] = parse_spec(args.spec)
+    if args.keep_going:
+        options["keep_going"] = True
     if args.allow_include_outside:
         options["allow_include_outside"] = True
     sources = list(args.sources)

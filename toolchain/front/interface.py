@@ -386,6 +386,10 @@ def vertex_source(st: StageText) -> tuple[StageSource, dict[tuple[str, str], tup
     return finish(st, _rewrite(st.text, inserts), inserts), outputs
 
 
+def _integer_sig(sig: str) -> bool:
+    return sig.startswith(("int", "uint", "ivec", "uvec"))
+
+
 def fragment_source(st: StageText, vs_outputs, program: str) -> StageSource:
     inserts, found = [], []  # every mismatched input of the stage, not only the first
 
@@ -408,7 +412,9 @@ def fragment_source(st: StageText, vs_outputs, program: str) -> StageSource:
                 mismatch(d, f"fragment input '{d.name}' type {d.type_sig} does not match vertex output type "
                             f"{vd.type_sig} in program '{program}'")
             continue
-        if vd.interp != d.interp:
+        if vd.interp != d.interp and not (_integer_sig(d.type_sig) and "smooth" in (vd.interp, d.interp)
+                                           and "flat" in (vd.interp, d.interp)):
+            # (an integer varying is flat whatever it says: the hub decorates it Flat on both sides)
             mismatch(d, f"fragment {what} '{d.name}' is {d.interp} but the vertex output is "
                         f"{vd.interp} in program '{program}'")
             continue
