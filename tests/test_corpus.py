@@ -36,10 +36,7 @@ GLSLANG_STAGE = {"vertex": "vert", "fragment": "frag", "compute": "comp", "geome
 
 # (file, target) -> why a claim does not hold yet: the work that makes it hold is on another branch of
 # issue #12. A pending entry that holds is reported too (remove it then).
-PENDING = {
-    ("instancing.vert", "glsl330"): "gl_InstanceIndex on GLSL 330 (base instance; branch lower)",
-    ("sokol_instancing.glsl", "glsl330"): "gl_InstanceIndex on GLSL 330 (base instance; branch lower)",
-}
+PENDING: dict[tuple[str, str], str] = {}
 
 _HEADER = re.compile(r"^\s*//\s*(feature|cannot|warn):\s*(.*?)\s*$")
 

@@ -81,7 +81,7 @@ def test_push_constants_lowered_to_uniform_block(tmp_path):
     with pytest.raises(jsonschema.ValidationError):  # the schema is a real check
         valid_reflection({**json.loads((tmp_path / "out" / "reflection.json").read_text()), **bad})
     # SPIR-V and HLSL keep push constants: the Vulkan descriptor has a push-constant range, no binding 8
-    vk = json.loads((tmp_path / "out" / "push_cube" / "pipeline.vulkan.json").read_text())
+    vk = json.loads((tmp_path / "out" / "push_cube.pipeline.vulkan.json").read_text())
     assert vk["pushConstantRanges"] and vk["pushConstantRanges"][0]["size"] == pc["size"]
     assert not any(b["binding"] == 8 for s in vk["descriptorSetLayouts"] for b in s["bindings"])
     assert refl["bindings"]["spirv"] == {} and refl["bindings"]["hlsl5"]["PushConsts"]["root_constants"]
@@ -89,11 +89,11 @@ def test_push_constants_lowered_to_uniform_block(tmp_path):
     wgsl = files["wgsl"]["vertex"].read_text()
     assert "@group(0) @binding(8)" in wgsl and "var<uniform> pc: PushConsts" in wgsl
     assert "push_constant" not in wgsl
-    wg = json.loads((tmp_path / "out" / "push_cube" / "pipeline.webgpu.json").read_text())
+    wg = json.loads((tmp_path / "out" / "push_cube.pipeline.webgpu.json").read_text())
     assert any(e["binding"] == 8 and "buffer" in e for e in wg["bindGroupLayouts"][0]["entries"])
     # GL: a std140 block the host binds at binding point 8 (pipeline.gl.json)
     assert "uniform PushConsts" in files["glsl330"]["vertex"].read_text()
-    gl = json.loads((tmp_path / "out" / "push_cube" / "pipeline.gl.json").read_text())
+    gl = json.loads((tmp_path / "out" / "push_cube.pipeline.gl.json").read_text())
     assert {"name": "PushConsts", "binding": 8} .items() <= gl["uniformBlocks"][0].items()
     # MSL: the first buffer after the (absent) storage buffers; vertex buffers start after it
     assert refl["bindings"]["msl"]["PushConsts"] == {"buffer": 8} and refl["msl_vertex_buffer_base"] == 9
@@ -240,11 +240,11 @@ def test_keep_going_writes_complete_targets_and_lists_missing(tmp_path):
                                                          "(program 'particles')"}]
     assert manifest["targets"] == ["spirv", "msl"]
     written = sorted(p.relative_to(tmp_path / "out").as_posix() for p in (tmp_path / "out").rglob("*") if p.is_file())
-    assert written == [".prism-output", "manifest.json", "particles/compute.msl.metal", "particles/compute.spirv.spv",
+    assert written == [".prism-output", "manifest.json", "particles.comp.metal", "particles.comp.spv",
                        "reflection.json"]
     refl = program(json.loads((tmp_path / "out" / "reflection.json").read_text()))
     assert set(refl["bindings"]) == {"spirv", "msl"}
-    assert native().spirv_validate((tmp_path / "out/particles/compute.spirv.spv").read_bytes(), "vulkan1.1") is None
+    assert native().spirv_validate((tmp_path / "out/particles.comp.spv").read_bytes(), "vulkan1.1") is None
     # without --keep-going nothing is written
     r = prism("compile", "particles.comp", "--targets", "spirv,msl,essl300", "-o", "out2", cwd=tmp_path)
     assert r.returncode == 1 and not (tmp_path / "out2").exists()
@@ -301,7 +301,7 @@ def test_build_keep_going(tmp_path):
     manifest = json.loads((tmp_path / "build/shaders/compute/particles/manifest.json").read_text())
     assert [m["target"] for m in manifest["missing"]] == ["glsl330"]
     assert manifest["targets"] == ["spirv", "wgsl"]
-    assert (tmp_path / "build/shaders/compute/particles/particles/compute.wgsl.wgsl").is_file()
+    assert (tmp_path / "build/shaders/compute/particles/particles.comp.wgsl").is_file()
     assert (tmp_path / "build/shaders/gfx/cube/manifest.json").is_file()
     r = prism("build", cwd=tmp_path)  # still failing: a partial output is not cached as a success
     assert r.returncode == 1
