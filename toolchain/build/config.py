@@ -3,6 +3,7 @@
 ```toml
 [tool.prism]
 sources = ["shaders/**/*.glsl"]          # globs, relative to the pyproject's directory
+exclude = ["shaders/wip/**"]             # globs left out (files other sources include are skipped anyway)
 targets = ["spirv", "wgsl"]              # default: Prism's default targets
 out = "src/mygame/shaders"               # default: "build/shaders"
 defines = { QUALITY = "2" }
@@ -28,6 +29,7 @@ from ..errors import Diagnostic, PrismError
 STAGE_SUFFIXES = (".vert", ".frag", ".comp", ".geom")
 KNOWN = {"sources", "targets", "out", "defines", "variants", "include_dirs", "optimize", "codegen", "cache",
          "spirv_version", "vulkan_version", "msl_version", "msl_ios", "jobs", "allow_outside_project"}
+KNOWN |= {"exclude"}  # globs taken out of `sources`
 
 
 @dataclass
@@ -56,6 +58,7 @@ class BuildConfig:
     msl_version: str = "2.1"
     msl_ios: bool = False
     jobs: int | None = None
+    includes: list[str] = field(default_factory=list)  # matched files skipped as include files
 
     def options_dict(self) -> dict:
         """What goes into every cache key besides the variant (CompileOptions.as_dict() minus defines)."""
@@ -149,15 +152,23 @@ def load(pyproject: str | os.PathLike | None = None, *, table: dict | None = Non
     if out == cache or _within(out, cache) or _within(cache, out):
         raise _err(path, f"[tool.prism] out and cache must be separate directories (got '{table.get('out')}' "
                          f"and '{table.get('cache')}')")
+    include_dirs = [str(d) for d in table.get("include_dirs", []) or []]
+    exclude = table.get("exclude", []) or []
+    if isinstance(exclude, str):
+        exclude = [exclude]
+    if not all(isinstance(p, str) for p in exclude):
+        raise _err(path, "[tool.prism] exclude must be a list of globs, e.g. [\"shaders/wip/**\"]")
+    includes: list[str] = []
     cfg = BuildConfig(
-        root=root, pyproject=path, sources=expand_sources(root, patterns, path),
+        root=root, pyproject=path,
+        sources=expand_sources(root, patterns, path, exclude=exclude, include_dirs=include_dirs, skipped=includes),
         targets=list(targets) if targets else None,
         out=out, cache=cache,
         defines=_str_map(table.get("defines", {}) or {}, path, "defines"), variants=var,
-        include_dirs=[str(d) for d in table.get("include_dirs", []) or []], optimize=optimize,
+        include_dirs=include_dirs, optimize=optimize,
         codegen=list(codegen), spirv_version=str(table.get("spirv_version", "1.3")),
         vulkan_version=str(table.get("vulkan_version", "1.1")), msl_version=str(table.get("msl_version", "2.1")),
-        msl_ios=bool(table.get("msl_ios", False)), jobs=table.get("jobs"))
+        msl_ios=bool(table.get("msl_ios", False)), jobs=table.get("jobs"), includes=includes)
     return cfg
 
 
@@ -181,15 +192,32 @@ def _place(root: Path, value, key: str, pyproject: Path, allow_outside: bool) ->
     return p
 
 
-def expand_sources(root: Path, patterns: list[str], path: Path) -> list[Source]:
-    """Glob each pattern under `root`; stage files sharing a stem form one source."""
+def _globbed(root: Path, pat: str) -> list[str]:
+    return [Path(os.path.relpath(hit, root)).as_posix()
+            for hit in sorted(glob.glob(os.path.join(glob.escape(str(root)), pat), recursive=True))
+            if os.path.isfile(hit)]
+
+
+def expand_sources(root: Path, patterns: list[str], path: Path, *, exclude: list[str] = (),
+                   include_dirs: list[str] = (), skipped: list[str] | None = None) -> list[Source]:
+    """Glob each pattern under `root`, minus the `exclude` globs and the include files (matched files that
+    another matched file includes and that declare no @program; appended to `skipped`); stage files
+    sharing a stem form one source."""
+    from .include_scan import find_includes
+
     found: dict[str, tuple[str, str]] = {}  # relpath -> (glob base)
     for pat in patterns:
         base = _glob_base(pat)
-        for hit in sorted(glob.glob(os.path.join(glob.escape(str(root)), pat), recursive=True)):
-            if os.path.isfile(hit):
-                rel = Path(os.path.relpath(hit, root)).as_posix()
-                found.setdefault(rel, (base,))
+        for rel in _globbed(root, pat):
+            found.setdefault(rel, (base,))
+    for pat in exclude:
+        for rel in _globbed(root, pat):
+            found.pop(rel, None)
+    includes = find_includes(root, sorted(found), list(include_dirs))
+    for rel in sorted(includes):
+        del found[rel]
+    if skipped is not None:
+        skipped.extend(sorted(includes))
     groups: dict[str, list[str]] = {}
     names: dict[str, str] = {}
     for rel, (base,) in found.items():

@@ -30,6 +30,8 @@ def run(args: argparse.Namespace) -> int:
     res = build(args.project, jobs=args.jobs, clean_first=args.clean,
                 progress=False if (args.quiet or args.no_progress) else None, log=log)
     if args.verbose and not args.quiet:
+        for inc in res.config.includes if res.config else ():
+            print(f"  include {inc} (included by another source, no @program: not compiled on its own)")
         for k in res.compiled_keys:
             print(f"  compiled {k}")
     if not args.quiet:
