@@ -9,7 +9,8 @@
 #                     [DEFINES QUALITY=2 ...] [INCLUDE_DIRS dir ...]
 #                     [CODEGEN python c] [OPTIMIZE O|Os|O0] [ALL])
 #
-# Each source SRC becomes OUTPUT_DIR/<stem>/ (manifest.json, reflection.json, PROGRAM/STAGE.TARGET.EXT,
+# Each source SRC becomes OUTPUT_DIR/<stem>/ (stage files with one stem, e.g. lit.vert + lit.frag, are one
+# source compiled by one command) (manifest.json, reflection.json, PROGRAM/STAGE.TARGET.EXT,
 # descriptors, <module>_uniforms.*) through one add_custom_command whose DEPFILE (written by
 # `prism compile --depfile`) lists the source and every @include'd file, so editing an include rebuilds
 # exactly its dependents. TARGET is a custom target depending on all of them (built by default with ALL);
@@ -64,19 +65,42 @@ function(prism_add_shaders)
     list(APPEND flags -I "${ia}")
   endforeach()
 
-  set(outputs)
+  # Stage files with one stem (lit.vert + lit.frag, lit.vs + lit.fs) are one source: one command with
+  # every file as input, as `prism compile lit.vert lit.frag` takes them.
+  set(units)
   foreach(src IN LISTS arg_SOURCES)
     cmake_path(ABSOLUTE_PATH src BASE_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" NORMALIZE OUTPUT_VARIABLE src_abs)
-    cmake_path(GET src_abs STEM stem)
+    cmake_path(GET src_abs EXTENSION LAST_ONLY ext)
+    string(TOLOWER "${ext}" ext)
+    if(ext MATCHES "^\\.(vert|frag|comp|geom|vs|fs|gs|vsh|fsh)$")
+      cmake_path(REMOVE_EXTENSION src_abs LAST_ONLY OUTPUT_VARIABLE unit)
+    else()
+      set(unit "${src_abs}")
+    endif()
+    string(MD5 key "${unit}")
+    if(NOT key IN_LIST units)
+      list(APPEND units "${key}")
+      set(_prism_files_${key})
+      set(_prism_names_${key})
+    endif()
+    list(APPEND _prism_files_${key} "${src_abs}")
+    list(APPEND _prism_names_${key} "${src}")
+  endforeach()
+
+  set(outputs)
+  foreach(key IN LISTS units)
+    list(GET _prism_files_${key} 0 first)
+    cmake_path(GET first STEM LAST_ONLY stem)
     set(out_dir "${arg_OUTPUT_DIR}/${stem}")
     set(manifest "${out_dir}/manifest.json")
     set(depfile "${arg_OUTPUT_DIR}/${stem}.d")
+    list(JOIN _prism_names_${key} " + " names)
     add_custom_command(
       OUTPUT "${manifest}"
-      COMMAND ${PRISM_COMMAND} compile "${src_abs}" -o "${out_dir}" --depfile "${depfile}" -q ${flags}
-      DEPENDS "${src_abs}"
+      COMMAND ${PRISM_COMMAND} compile ${_prism_files_${key}} -o "${out_dir}" --depfile "${depfile}" -q ${flags}
+      DEPENDS ${_prism_files_${key}}
       DEPFILE "${depfile}"
-      COMMENT "prism: compiling ${src}"
+      COMMENT "prism: compiling ${names}"
       VERBATIM)
     list(APPEND outputs "${manifest}")
   endforeach()
