@@ -72,9 +72,9 @@ def write_depfile(path: str, out_dir: str, bundle) -> None:
     write_file_atomic(path, depfile_text(target, deps))
 
 
-def output_files(bundle, codegen=None) -> dict[str, bytes]:
-    """Every file of the artifact directory: the bundle's files plus generated uniform structs."""
-    files = bundle.files()
+def output_files(bundle, codegen=None, out_dir=None) -> dict[str, bytes]:
+    """Every file of the artifact directory `out_dir`: the bundle's files plus generated uniform structs."""
+    files = bundle.files(out_dir)
     if codegen:
         files.update(codegen_files(bundle, codegen))
     return files
@@ -128,7 +128,7 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
     files = codegen_files(bundle, codegen) if codegen else None
     try:
         if files:
-            write_files(out_dir, {**bundle.files(), **files})
+            write_files(out_dir, {**bundle.files(out_dir), **files})
         else:
             bundle.write(out_dir)
         if depfile:

@@ -52,10 +52,16 @@ class Bundle:
 
     def reflection(self) -> dict:
         """The reflection.json document."""
-        return {"schema": REFLECTION_SCHEMA, "source": self.source, "module": self.module,
-                "programs": {n: p.reflection for n, p in self.programs.items()}}
+        doc = {"schema": REFLECTION_SCHEMA, "source": self.source, "module": self.module,
+               "programs": {n: p.reflection for n, p in self.programs.items()}}
+        ctypes = getattr(self.unit, "ctypes", None)
+        if ctypes:  # @ctype: host structs (generated or prism_runtime's) shape these members as declared
+            doc["ctypes"] = dict(ctypes)
+        return doc
 
-    def manifest(self) -> dict:
+    def manifest(self, out_dir: str | Path | None = None) -> dict:
+        """The manifest.json document; with `out_dir`, the source and dependency paths are relative to it
+        (so the directory can move, or ship in a wheel); without, absolute."""
         progs = {}
         for name, p in self.programs.items():
             progs[name] = {
@@ -63,13 +69,19 @@ class Bundle:
                             for t, stages in p.outputs.items()},
                 "descriptors": {api: f"{name}/pipeline.{api}.json" for api in p.descriptors},
             }
-        return {"schema": MANIFEST_SCHEMA, "source": self.source,
-                "source_path": os.path.abspath(self.source), "module": self.module,
-                "targets": list(self.targets), "options": self.options, "versions": self.versions,
-                "dependencies": self.dependencies, "programs": progs}
+        def where(p: str) -> str:
+            if out_dir is None:
+                return os.path.abspath(p)
+            return Path(os.path.relpath(os.path.abspath(p), os.path.abspath(out_dir))).as_posix()
 
-    def files(self) -> dict[str, bytes]:
-        """Every output file, relative path -> content."""
+        return {"schema": MANIFEST_SCHEMA, "source": self.source,
+                "source_path": where(self.source), "module": self.module,
+                "targets": list(self.targets), "options": self.options, "versions": self.versions,
+                "dependencies": [where(d) for d in self.dependencies], "programs": progs}
+
+    def files(self, out_dir: str | Path | None = None) -> dict[str, bytes]:
+        """Every output file, relative path -> content (`out_dir`: where they will be written, see
+        `manifest`)."""
         out: dict[str, bytes] = {}
         for name, p in self.programs.items():
             for stages in p.outputs.values():
@@ -78,13 +90,13 @@ class Bundle:
             for api, desc in p.descriptors.items():
                 out[f"{name}/pipeline.{api}.json"] = _json(desc)
         out["reflection.json"] = _json(self.reflection())
-        out["manifest.json"] = _json(self.manifest())
+        out["manifest.json"] = _json(self.manifest(out_dir))
         return out
 
     def write(self, out_dir: str | Path) -> Path:
         """Write the artifact directory atomically; returns its path."""
         with atomic_dir(out_dir) as tmp:
-            for rel, data in self.files().items():
+            for rel, data in self.files(out_dir).items():
                 path = tmp / rel
                 path.parent.mkdir(parents=True, exist_ok=True)
                 path.write_bytes(data)

@@ -1,7 +1,7 @@
 """One identity of the installed toolchain, from the package's actual files.
 
 `toolchain_identity(upto)` hashes the content of every Python module and JSON schema of the stages
-up to `upto` (`toolchain.layers`), the target profiles and the native core; a module added to one of
+up to `upto` (`toolchain.layers`), the `prism_runtime` package, the target profiles and the native core; a module added to one of
 those stages is covered without a list to keep. The compile server keys its socket on the whole
 package ("cli"); the build cache keys outputs on what shapes them ("driver": front ends, hub,
 emitters, descriptors, codegen and the compile driver; renderers, reports and the CLI are not part
@@ -49,6 +49,10 @@ def package_files(upto: str = "cli") -> list[Path]:
                     out.append(p)
             elif p.suffix in (".json", ".h", ".metal", ".js", ".html") and upto == "cli":
                 out.append(p)
+    import prism_runtime  # the struct layouts codegen writes and the artifact reader: every stage's input
+
+    runtime = Path(prism_runtime.__file__).resolve().parent
+    out += sorted(p for p in runtime.glob("*.py"))
     return out
 
 

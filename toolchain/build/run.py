@@ -94,7 +94,7 @@ def _build_job(paths, opts: dict, codegen, out_dir: str, cache_root: str, ik: st
     from ..options import CompileOptions
 
     bundle = compile_job(list(paths), CompileOptions(**opts))
-    files = output_files(bundle, codegen)
+    files = output_files(bundle, codegen, out_dir)
     root_p = Path(root)
     deps = [_rel(d, root_p) for d in bundle.dependencies]
     ck = Cache.content_key(ik, hash_deps(deps, root_p, {}))
@@ -118,8 +118,11 @@ def plan(cfg: BuildConfig, cache: Cache) -> list[Unit]:
         for var in permutations(cfg.variants):
             out_dir = cfg.out / src.name / variant_key(var) if var else cfg.out / src.name
             defines = {**cfg.defines, **var}
-            ik = Cache.input_key(tools=versions, stamp=stamp, sources=src.paths, options=options, defines=defines)
-            units.append(Unit(src, var, _rel(str(out_dir), cfg.root), out_dir, defines, ik))
+            key = _rel(str(out_dir), cfg.root)
+            # the output directory is part of the key: manifest paths are relative to it
+            ik = Cache.input_key(tools=versions, stamp=stamp, sources=src.paths, options=options, defines=defines,
+                                 out=key)
+            units.append(Unit(src, var, key, out_dir, defines, ik))
     return units
 
 

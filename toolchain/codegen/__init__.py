@@ -16,7 +16,7 @@ Nothing here imports numpy or the native core; the generated Python module impor
 """
 from __future__ import annotations
 
-from .layout import CodegenError, blocks_of
+from prism_runtime.layout import CodegenError, blocks_of
 from .c_header import c_header
 from .python_module import python_module
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import re
 
-from .layout import Block, Member, block_defaults, blocks_of
+from prism_runtime.layout import Block, Member, block_defaults, blocks_of
 
 _C = {"float": "float", "int": "int32_t", "uint": "uint32_t", "bool": "uint32_t", "double": "double",
       "u8": "uint8_t", "i8": "int8_t"}

@@ -1,37 +1,13 @@
-"""MODULE_uniforms.py: per uniform block a numpy structured dtype and a ctypes.Structure."""
+"""MODULE_uniforms.py: per uniform block a numpy structured dtype and a ctypes.Structure (the shapes are those of
+`prism_runtime.structs`, which builds the same dtypes from reflection at run time)."""
 from __future__ import annotations
 
-from .layout import Block, Member, block_defaults, blocks_of
+from prism_runtime.layout import Block, Member, block_defaults, blocks_of
+from prism_runtime.structs import NUMPY_SCALARS, member_shape as _shape
 
-_NP = {"float": "<f4", "int": "<i4", "uint": "<u4", "bool": "<u4", "double": "<f8", "u8": "u1", "i8": "i1"}
+_NP = NUMPY_SCALARS
 _CT = {"float": "ctypes.c_float", "int": "ctypes.c_int32", "uint": "ctypes.c_uint32", "bool": "ctypes.c_uint32",
        "double": "ctypes.c_double", "u8": "ctypes.c_uint8", "i8": "ctypes.c_int8"}
-
-
-def _elem_shape(m: Member) -> tuple[str, list[int]]:
-    """(scalar base, shape) of one element, padded to the slot size where the layout pads it."""
-    if m.host is not None and m.host.parsed:
-        return m.host.base, list(m.host.dims)
-    ss = m.scalar_size
-    if m.kind == "matrix":
-        major = m.rows if m.row_major else m.cols
-        return m.base, [major, m.matrix_stride // ss]
-    if m.kind == "vector":
-        return m.base, [m.comps]
-    return m.base, []
-
-
-def _shape(m: Member) -> tuple[str, list[int]]:
-    base, shape = _elem_shape(m)
-    if m.array:
-        ss = 1 if base in ("u8", "i8") else (8 if base == "double" else 4)
-        elem_bytes = ss
-        for d in shape:
-            elem_bytes *= d
-        if m.array_stride > elem_bytes and m.kind in ("scalar", "vector") and m.array_stride % ss == 0:
-            shape = [m.array_stride // ss] if not shape or len(shape) == 1 else shape  # pad each element
-        shape = list(m.array) + shape
-    return base, shape
 
 
 def _np_format(m: Member) -> str:

@@ -8,12 +8,13 @@ draws each shader in its own worker process, so a driver crash or hang costs onl
 """
 from __future__ import annotations
 
-import json
 import shutil
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from prism_runtime import read_manifest
 
 from ..errors import Diagnostic, PrismError
 from .judge import Comparer, content_tier, cross_tier, golden_tier
@@ -137,7 +138,7 @@ def _compile_job(source: str, out_dir: str, targets: list[str]) -> dict:
     t0 = time.perf_counter()
     compile_to_dir([source], out_dir, CompileOptions(targets=targets))
     ms = (time.perf_counter() - t0) * 1000
-    return {"ms": ms, "manifest": json.loads((Path(out_dir) / "manifest.json").read_text())}
+    return {"ms": ms, "manifest": read_manifest(out_dir)}
 
 
 def _outcome(result) -> tuple[str, list[str]]:

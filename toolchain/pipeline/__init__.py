@@ -13,7 +13,6 @@ Each emitter is one module (`vulkan`, `webgpu`, `metal`, `gl`) exposing `API` an
 from __future__ import annotations
 
 import importlib
-import json
 from functools import lru_cache
 from pathlib import Path
 
@@ -39,32 +38,13 @@ def _emitter(api: str):
 
 def load(path_or_dir, api: str, program: str | None = None) -> dict:
     """A descriptor: `path_or_dir` is a pipeline.API.json file, a PROGRAM/ directory or an artifact
-    directory (its manifest.json names the file; `program` picks one when there are several)."""
+    directory (its manifest.json names the file; `program` picks one when there are several).
+    `prism_runtime.load_descriptor` reads it; this checks the API name against the modules here."""
+    from prism_runtime import load_descriptor
+
     if api not in apis():
         raise ValueError(f"unknown API '{api}' (expected {'|'.join(apis())})")
-    p = Path(path_or_dir)
-    if p.is_file():
-        return json.loads(p.read_text(encoding="utf-8"))
-    manifest = p / "manifest.json"
-    if manifest.is_file():
-        progs = json.loads(manifest.read_text(encoding="utf-8")).get("programs", {})
-        if program is None:
-            if len(progs) != 1:
-                raise ValueError(f"{p} has programs {', '.join(sorted(progs))}: pass program=")
-            program = next(iter(progs))
-        if program not in progs:
-            raise ValueError(f"{p} has no program '{program}' (programs: {', '.join(sorted(progs))})")
-        rel = progs[program].get("descriptors", {}).get(api)
-        if rel is None:
-            raise FileNotFoundError(f"{p}: program '{program}' has no {api} descriptor "
-                                    f"(compile a target for that API)")
-        return json.loads((p / rel).read_text(encoding="utf-8"))
-    for cand in ([p / program / f"pipeline.{api}.json"] if program else []) + [p / f"pipeline.{api}.json"]:
-        if cand.is_file():
-            return json.loads(cand.read_text(encoding="utf-8"))
-    raise FileNotFoundError(f"no pipeline.{api}.json under {p}")
-
-
+    return load_descriptor(path_or_dir, api, program)
 
 
 def attribute_names(desc: dict) -> list[str]:

@@ -24,6 +24,8 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from prism_runtime import read_manifest
+
 # ---- what is mutated -----------------------------------------------------------------------------
 
 # A format mutant reads the same bytes as another type (float32 data as half floats): more or fewer
@@ -307,7 +309,7 @@ FIELDS = {"vulkan": _vulkan, "webgpu": _webgpu, "gl": _gl, "metal": _metal, "d3d
 
 def mutants(art: Path, program: str) -> list[Mutant]:
     """Every mutant of one compiled program (an artifact directory from `prism compile`)."""
-    manifest = json.loads((art / "manifest.json").read_text())
+    manifest = read_manifest(art)
     out = []
     for api, rel in sorted(manifest["programs"][program].get("descriptors", {}).items()):
         gen = FIELDS.get(api)
@@ -392,7 +394,7 @@ def mutate_program(source: str, work: Path, *, renderers: list[str] | None = Non
     t0 = time.perf_counter()
     art = work / "artifacts"
     compile_to_dir([source], str(art), CompileOptions(), isolate=True)
-    manifest = json.loads((art / "manifest.json").read_text())
+    manifest = read_manifest(art)
     scene_file = _scene_path(None, manifest, source)
     sc = load_scene(scene_file)
     program = sc.program or next(iter(manifest["programs"]))

@@ -7,7 +7,7 @@ import re
 import numpy as np
 
 from toolchain.errors import PrismError, error
-from toolchain.hub.shapes import SCALARS as _SCALARS, type_shape
+from prism_runtime.shapes import SCALARS as _SCALARS, type_shape
 
 
 def _lookup(values: dict, names: list[str]):

@@ -18,6 +18,8 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from prism_runtime import read_manifest
+
 from ..errors import Diagnostic, PrismError
 
 
@@ -98,7 +100,7 @@ def _artifacts(source, out_dir: Path, targets) -> tuple[Path, dict, float]:
     art = out_dir / "artifacts"
     t = time.perf_counter()
     compile_to_dir(sources, str(art), CompileOptions(targets=targets), isolate=True)
-    return art, json.loads((art / "manifest.json").read_text()), (time.perf_counter() - t) * 1000
+    return art, read_manifest(art), (time.perf_counter() - t) * 1000
 
 
 def _scene_path(scene: str | None, manifest: dict, source: str) -> str:

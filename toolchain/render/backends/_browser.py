@@ -30,6 +30,8 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from prism_runtime import read_manifest
+
 from toolchain.errors import Diagnostic, PrismError
 from toolchain.render.backends import RendererUnavailable
 
@@ -160,7 +162,7 @@ def source_location(job, stage: str) -> tuple[str, int]:
     block directive in an annotated source (reflection `stages.STAGE.block`), else line 1 of the
     source the manifest names."""
     try:
-        manifest = json.loads((job.artifacts / "manifest.json").read_text(encoding="utf-8"))
+        manifest = read_manifest(job.artifacts)
     except (OSError, ValueError):
         return str(job.artifacts), 0
     src = str(manifest.get("source_path") or manifest.get("source") or job.artifacts)

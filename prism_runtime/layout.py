@@ -1,11 +1,12 @@
-"""A normalised view of reflection's uniform-block layout, shared by the Python and C emitters."""
+"""A normalised view of reflection's uniform-block layout, shared by the Python and C code generators and
+the run-time structs (`prism_runtime.structs`)."""
 from __future__ import annotations
 
 import keyword
 import re
 from dataclasses import dataclass, field
 
-from ..hub.shapes import scalar_size, type_shape
+from .shapes import scalar_size, type_shape
 
 _HOST = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_ ]*?)\s*((?:\[\s*\d+\s*\])*)\s*$")
 HOST_SCALARS = {"float": ("float", 4), "double": ("double", 8), "int": ("int", 4), "int32_t": ("int", 4),
@@ -153,7 +154,7 @@ def _member(raw: dict, ctypes: dict, owner: str, structs: list[Member]) -> Membe
 def blocks_of(reflection: dict, ctypes: dict | None = None, kind: str = "uniform_blocks") -> list[Block]:
     """The module's uniform blocks (one per name; a same-named block with another layout in another
     program gets the program name appended)."""
-    ctypes = ctypes or {}
+    ctypes = ctypes or reflection.get("ctypes") or {}  # the source's @ctype lines, recorded in reflection
     out: list[Block] = []
     seen: dict[str, tuple] = {}
     for pname, prog in (reflection.get("programs") or {}).items():
