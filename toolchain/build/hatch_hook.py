@@ -12,7 +12,10 @@ shaders (incrementally, as `prism build` does) and puts the outputs into the pac
     # sdist-dir = "src/mygame/shaders"  # where they go in the sdist (default: `out`)
     # jobs = 2
 
-Registered through the `hatch` entry point group (`[project.entry-points.hatch] prism = "toolchain.build.hatch_hook"`)."""
+Registered through the `hatch` entry point group (`[project.entry-points.hatch] prism = "toolchain.build.hatch_hook"`).
+`prism-shaders` (Prism's distribution) and `prism-runtime` (its one dependency) are on no package index:
+an isolated build finds them by those names among local wheels, `PIP_FIND_LINKS=/path/to/wheels`
+(README, "As a build step"). Manifests in the wheel hold paths relative to their directory."""
 from __future__ import annotations
 
 import os
