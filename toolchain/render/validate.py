@@ -93,7 +93,7 @@ def _artifacts(source, out_dir: Path, targets) -> tuple[Path, dict, float]:
         manifest = src / "manifest.json"
         if not manifest.exists():
             raise PrismError(Diagnostic(str(src), 0, 0, "not an artifact directory (no manifest.json)"))
-        return src.resolve(), json.loads(manifest.read_text()), 0.0
+        return src.resolve(), read_manifest(src), 0.0
     from ..build_one import compile_to_dir
     from ..options import CompileOptions
 
