@@ -40,7 +40,7 @@ def checkout_wheel(dest: Path) -> Path:
                              check=True).stdout.split()
     files = [f for f in tracked if (ROOT / f).is_file() and (f.startswith("toolchain/") or f.endswith(".toml"))]
     files.append("toolchain/_native.abi3.so")
-    meta = [f"Metadata-Version: 2.1", f"Name: {project['name']}", f"Version: {version}",
+    meta = ["Metadata-Version: 2.1", f"Name: {project['name']}", f"Version: {version}",
             f"Requires-Python: {project['requires-python']}"]
     meta += [f"Requires-Dist: {d}" for d in project["dependencies"]]
     for extra, deps in project.get("optional-dependencies", {}).items():
