@@ -5,7 +5,8 @@ builds carries the compiled shaders with manifests that hold no absolute path.
 
 Prism's wheel is assembled here from the built checkout in the layout maturin gives it (toolchain/ with
 the native core, targets/, the dist-info from pyproject.toml): `maturin build` would recompile the native
-core with its C++ libraries, many minutes per run. hatchling and numpy come from the wheelhouse
+core with its C++ libraries, many minutes per run (61 min on a shared 2-core machine). Compared once
+with maturin 1.16's wheel of this checkout: the same 158 files, maturin's adds only an SBOM. hatchling and numpy come from the wheelhouse
 ci/bootstrap downloads (`~/.cache/prism/wheelhouse`)."""
 from __future__ import annotations
 
