@@ -122,9 +122,9 @@ def write_depfile(path: str, out_dir: str, dependencies, *, target: str | None =
     write_file_atomic(path, depfile_text(target, [os.path.abspath(d) for d in dependencies]))
 
 
-def output_files(bundle, codegen=None) -> dict[str, bytes]:
-    """Every file of the artifact directory: the bundle's files plus generated uniform structs."""
-    files = bundle.files()
+def output_files(bundle, codegen=None, out_dir=None) -> dict[str, bytes]:
+    """Every file of the artifact directory `out_dir`: the bundle's files plus generated uniform structs."""
+    files = bundle.files(out_dir)
     if codegen:
         files.update(codegen_files(bundle, codegen))
     return files
@@ -185,7 +185,7 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
 
     check_outputs(out_dir, depfile)
     bundle = checked_bundle(sources, options, isolate=isolate)
-    files = output_files(bundle, codegen)
+    files = output_files(bundle, codegen, out_dir)
     try:
         write_files(out_dir, files)
         if depfile:

@@ -1,7 +1,7 @@
 """One identity of the installed toolchain, from the package's actual files.
 
 `toolchain_identity(upto)` hashes the content of every Python module and JSON schema of the stages
-up to `upto` (`toolchain.layers`), the target profiles and the native core; a module added to one of
+up to `upto` (`toolchain.layers`), the `prism_runtime` package, the target profiles and the native core; a module added to one of
 those stages is covered without a list to keep. The compile server keys its socket on the whole
 package ("cli"); the build cache keys outputs on what shapes them ("driver": front ends, hub,
 emitters, descriptors, codegen and the compile driver; renderers, reports and the CLI are not part
@@ -52,6 +52,15 @@ def _package_files(upto: str) -> list[tuple[str, str]]:
                     out.append((path, rel))
             elif ext in (".json", ".h", ".metal", ".js", ".html") and upto == "cli":
                 out.append((path, rel))
+    # the struct layouts codegen writes and the artifact reader: every stage's input (found, not imported:
+    # importing it would load numpy)
+    from importlib.util import find_spec
+
+    spec = find_spec("prism_runtime")
+    if spec is not None and spec.origin:
+        runtime = os.path.dirname(spec.origin)
+        out += [(os.path.join(runtime, n), os.path.join("prism_runtime", n))
+                for n in sorted(os.listdir(runtime)) if n.endswith(".py")]
     return out
 
 

@@ -96,7 +96,7 @@ def _build_job(paths, opts: dict, codegen, out_dir: str, cache_root: str, ik: st
 
     # keep_going: the targets that compile are written; the unit still fails (and is not cached)
     bundle = checked_bundle(list(paths), CompileOptions(**opts, msl_check=False))
-    files = output_files(bundle, codegen)
+    files = output_files(bundle, codegen, out_dir)
     if bundle.missing:
         write_tree(Path(out_dir), files)
         raise PrismError([Diagnostic(m["file"], m["line"], m["col"], m["message"]) for m in bundle.missing])
@@ -123,8 +123,11 @@ def plan(cfg: BuildConfig, cache: Cache) -> list[Unit]:
         for var in permutations(cfg.variants):
             out_dir = cfg.out / src.name / variant_key(var) if var else cfg.out / src.name
             defines = {**cfg.defines, **var}
-            ik = Cache.input_key(tools=versions, stamp=stamp, sources=src.paths, options=options, defines=defines)
-            units.append(Unit(src, var, _rel(str(out_dir), cfg.root), out_dir, defines, ik))
+            key = _rel(str(out_dir), cfg.root)
+            # the output directory is part of the key: manifest paths are relative to it
+            ik = Cache.input_key(tools=versions, stamp=stamp, sources=src.paths, options=options, defines=defines,
+                                 out=key)
+            units.append(Unit(src, var, key, out_dir, defines, ik))
     return units
 
 

@@ -10,12 +10,13 @@ that request's cells, and the next request gets a fresh process.
 """
 from __future__ import annotations
 
-import json
 import shutil
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from prism_runtime import read_manifest
 
 from ..errors import Diagnostic, PrismError
 from .judge import Comparer, content_tier, cross_tier, golden_tier
@@ -152,7 +153,7 @@ def _compile_job(source: str, out_dir: str, targets: list[str]) -> dict:
     bundle.write(out_dir)
     ms = (time.perf_counter() - t0) * 1000
     return {"ms": ms, "targets_ms": dict(timings["targets"]), "shared_ms": timings["shared"],
-            "manifest": json.loads((Path(out_dir) / "manifest.json").read_text())}
+            "manifest": read_manifest(out_dir)}
 
 
 def _outcome(result) -> tuple[str, list[str]]:
