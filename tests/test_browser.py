@@ -241,7 +241,7 @@ def test_tint_uniformity_error_is_located(tmp_path):
     why = res.get("message", "")
     fs_line = src.read_text().splitlines().index("@fs fs") + 2
     assert f"{src}:{fs_line}:1: error: target wgsl (fragment): Tint" in why, why
-    assert re.search(rf"nonuniform_sample/fragment\.wgsl\.wgsl:\d+:\d+: {re.escape(UNIFORMITY)}", why), why
+    assert re.search(rf"nonuniform_sample\.frag\.wgsl:\d+:\d+: {re.escape(UNIFORMITY)}", why), why
 
 
 def test_angle_compile_error_is_located(cube, tmp_path):

@@ -64,8 +64,8 @@ prism_add_shaders(TARGET game_shaders ALL
     assert "compiling shaders/scene.vert + shaders/scene.frag" in out
     assert "compiling shaders/lit.vs + shaders/lit.fs" in out
     assert "compiling shaders/cube.glsl" in out
-    for f in ("scene/scene/vertex.spirv.spv", "scene/scene/fragment.wgsl.wgsl", "lit/manifest.json",
-              "cube/cube/vertex.wgsl.wgsl"):
+    for f in ("scene/scene.vert.spv", "scene/scene.frag.wgsl", "lit/manifest.json",
+              "cube/cube.vert.wgsl"):
         assert (tmp_path / "b/shaders" / f).is_file(), f
     assert "no work to do" in cbuild()
     time.sleep(0.01)

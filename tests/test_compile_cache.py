@@ -171,7 +171,7 @@ def test_glslang_tables_are_warmed_once_per_dialect_and_process(monkeypatch):
     assert len(warm) == len(set(warm)) and ("glsl_to_spirv", "#version 450\nvoid main() {}\n") in warm
     assert {c[1].split("\n")[0] for c in warm if c[0] == "glsl_check"} == {"#version 330", "#version 410",
                                                                             "#version 430", "#version 450",
-                                                                            "#version 300 es"}
+                                                                            "#version 300 es", "#version 310 es"}
 
 
 def test_spirv_only_loads_no_other_emitter(tmp_path):

@@ -188,16 +188,16 @@ def test_integer_varyings_become_flat(tmp_path):
 
 
 def test_cube_map_array_extension_on_glsl330_refused_on_essl300(tmp_path):
-    compile_ok(tmp_path, "cube_map_array_glsl330.frag", targets="spirv,glsl330,glsl450,msl,wgsl-wgpu,hlsl5")
+    compile_ok(tmp_path, "cube_map_array.frag", targets="spirv,glsl330,glsl450,msl,wgsl-wgpu,hlsl5")
     code = outputs(tmp_path)["glsl330"]["fragment"].read_text()
     assert code.splitlines()[:2] == ["#version 330", "#extension GL_ARB_texture_cube_map_array : require"]
     assert "GL_ARB_texture_cube_map_array" not in outputs(tmp_path)["glsl450"]["fragment"].read_text()
     recheck(outputs(tmp_path))
     for t in ("essl300", "wgsl"):
-        r = prism("compile", "cube_map_array_glsl330.frag", "-o", "bad", "--targets", t, cwd=tmp_path)
+        r = prism("compile", "cube_map_array.frag", "-o", "bad", "--targets", t, cwd=tmp_path)
         assert r.returncode == 1
-        assert (f"cube_map_array_glsl330.frag:6:1: error: target {t} cannot express cube map arrays "
-                f"('probes', cube_map_array_glsl330.frag:6)") in r.stderr
+        assert (f"cube_map_array.frag:6:1: error: target {t} cannot express cube map arrays "
+                f"('probes', cube_map_array.frag:6)") in r.stderr
 
 
 def test_storage_buffers_refused_below_essl310_and_compiled_there(tmp_path):
@@ -307,26 +307,7 @@ def test_build_keep_going(tmp_path):
     assert r.returncode == 1
 
 
-# ---- the corpus headers this branch wrote --------------------------------------------------------
-
-CORPUS_FILES = sorted(p.name for p in CORPUS.iterdir() if p.is_file()) if CORPUS.is_dir() else []
-
-
-@pytest.mark.parametrize("name", CORPUS_FILES)
-def test_corpus_file_reaches_every_target_it_does_not_refuse(tmp_path, name):
-    text = (CORPUS / name).read_text()
-    if "// feature:" not in text.split("\n", 1)[0]:
-        pytest.skip("not a file of this header format")
-    cannot = {line.split()[2]: line.split()[3] for line in text.splitlines() if line.startswith("// cannot:")}
-    shutil.copy(CORPUS / name, tmp_path / name)
-    r = prism("compile", name, "--targets", ALL, "--keep-going", "-o", "out", cwd=tmp_path)
-    assert "Traceback" not in r.stderr
-    manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())
-    missing = {m["target"]: m for m in manifest.get("missing", [])}
-    assert set(missing) == set(cannot), r.stderr
-    for t, m in missing.items():
-        assert m["message"].startswith(f"target {t} cannot express ") and m["file"] == name and m["line"] >= 1
-    assert (r.returncode == 1) == bool(cannot)
+# (the corpus files' headers are checked by tests/test_corpus.py, the one corpus runner)
 
 
 def test_lowering_recorded_across_target_macro_variants(tmp_path):

@@ -58,6 +58,10 @@ NARROW: dict[str, tuple[tuple[str, ...], str]] = {
     "prism matrix shaders/ --shard 2/4 -o part2/": (CHEAP, "one shard of the whole matrix is still every renderer"),
     "prism matrix shaders/ --update-expectations": (
         CHEAP + QUARTER, "rewrites ci/expectations.toml (the copy) from a lavapipe run"),
+    "prism scene init my.glsl && prism validate my.glsl": (
+        ("--renderers", "lavapipe"), "the generated scene is what is tested; every renderer's start-up is minutes on CI"),
+    "prism scene init a.vert a.frag && prism validate a.vert a.frag": (
+        ("--renderers", "lavapipe"), "the generated scene is what is tested; every renderer's start-up is minutes on CI"),
     "prism precision -o report/": (
         ("--renderers", "lavapipe", "--probes", "trig"), "every probe on every renderer is CI's precision job"),
     "prism precision --dense -o report/": (
@@ -71,10 +75,11 @@ NOT_RUN: dict[str, str] = {
     "ci/test": "runs this test suite (which runs this test)",
 }
 # README command -> the known bug that breaks it (strict xfail: remove the entry when it is fixed)
-KNOWN_BROKEN: dict[str, str] = {
-    "prism build": "issue #17: the README's `sources = [\"shaders/**/*.glsl\"]` also picks up the @included "
-                   "shaders/include/lighting.glsl (\"no @program in file\", once per variant)",
-    "prism build --clean": "issue #17: as `prism build`",
+KNOWN_BROKEN: dict[str, str] = {}
+# README command -> (its exit status, why it is not 0)
+EXIT_STATUS: dict[str, tuple[int, str]] = {
+    "prism compile sim.comp --targets spirv,msl,essl300 --keep-going": (
+        1, "--keep-going writes what compiles and exits 1 for the target that cannot (essl300: compute shaders)"),
 }
 # Commands run elsewhere than the temporary directory's top: README command -> (subdirectory, why)
 CWD: dict[str, tuple[str, str]] = {
@@ -136,7 +141,7 @@ COMMANDS = readme_commands()
 def test_the_readme_has_commands_and_the_tables_name_only_readme_commands():
     texts = {c.text for c in COMMANDS}
     assert len(COMMANDS) >= 25 and any(c.words[0] == LAUNCHER for c in COMMANDS), texts
-    for table in (NARROW, NOT_RUN, CWD, KNOWN_BROKEN):
+    for table in (NARROW, NOT_RUN, CWD, KNOWN_BROKEN, EXIT_STATUS):
         stale = set(table) - texts
         assert not stale, f"no longer in README.md (update the table): {sorted(stale)}"
         for command, entry in table.items():
@@ -170,6 +175,27 @@ def _user_files(work: Path) -> None:
         "@vertex fn vs_main(@location(0) p: vec3<f32>) -> VOut {\n"
         "    var o: VOut; o.pos = vec4<f32>(p, 1.0); o.col = u.tint; return o;\n}\n"
         "@fragment fn fs_main(v: VOut) -> @location(0) vec4<f32> { return v.col; }\n")
+    # Vulkan GLSL stage files for the glslc-style flags: lit.frag, shader.glsl (a fragment stage with
+    # another suffix, -S frag), blur.frag (a specialization constant, --spec), sim.comp (a compute shader)
+    (work / "lit.frag").write_text(
+        "#version 450\nlayout(location=0) in vec3 n;\nlayout(location=0) out vec4 c;\n"
+        "void main(){ c = vec4(normalize(n) * 0.5 + 0.5, 1.0); }\n")
+    shutil.copy(work / "lit.frag", work / "shader.glsl")
+    shutil.copy(work / "lit.frag", work / "a.frag")  # `prism scene init a.vert a.frag`: a user's lit pair
+    (work / "a.vert").write_text(
+        "#version 450\nlayout(location=0) in vec3 position;\nlayout(location=1) in vec3 normal;\n"
+        "layout(location=0) out vec3 n;\nlayout(set=0, binding=0) uniform M { mat4 mvp; } m;\n"
+        "void main(){ n = normal; gl_Position = m.mvp * vec4(position, 1.0); }\n")
+    shutil.copy(SHADERS / "cube.glsl", work / "my.glsl")  # `prism scene init my.glsl`: a user's annotated shader
+    (work / "blur.frag").write_text(
+        "#version 450\nlayout(constant_id = 0) const int SAMPLES = 4;\nlayout(location=0) in vec2 uv;\n"
+        "layout(location=0) out vec4 c;\nlayout(set=0, binding=0) uniform sampler2D tex;\n"
+        "void main(){ vec4 s = vec4(0.0);\n  for (int i = 0; i < SAMPLES; i++) s += texture(tex, uv + float(i) * 0.001);\n"
+        "  c = s / float(SAMPLES); }\n")
+    (work / "sim.comp").write_text(
+        "#version 450\nlayout(local_size_x = 64) in;\n"
+        "layout(std430, set=0, binding=0) buffer P { vec4 pos[]; } p;\n"
+        "void main(){ uint i = gl_GlobalInvocationID.x; p.pos[i].xyz += vec3(0.0, -0.01, 0.0); }\n")
     # fx.glsl: the lit cube of lights_array.glsl, its include found through -I include/ only, and an
     # #error unless -D QUALITY=2 reached it
     shutil.copytree(SHADERS / "include", work / "include")
@@ -213,7 +239,7 @@ def _manifest_files(path: Path, top: Path) -> set[Path] | None:
 
 def _shell_word(word: str) -> str:
     """A word for the shell as the README has it: globs stay globs, anything else is quoted."""
-    return word if re.fullmatch(r"[\w./*?=,:+@%-]+", word) else shlex.quote(word)
+    return word if word in ("<", ">", "&&") or re.fullmatch(r"[\w./*?=,:+@%-]+", word) else shlex.quote(word)
 
 
 def _git_state() -> str:
@@ -280,7 +306,8 @@ def outcomes(tmp_path_factory, checkout_before) -> dict[str, Outcome]:
     for c in COMMANDS if c.text not in NOT_RUN], ids=lambda c: f"L{c.line}:{c.text}")
 def test_readme_command_works_from_an_unrelated_directory(outcomes, cmd):
     o = outcomes[cmd.text]
-    assert o.rc == 0, f"README.md:{cmd.line}: `{' '.join(o.words)}` in {o.cwd} exited {o.rc}:\n{o.out[-3000:]}"
+    rc = EXIT_STATUS.get(cmd.text, (0, ""))[0]
+    assert o.rc == rc, f"README.md:{cmd.line}: `{' '.join(o.words)}` in {o.cwd} exited {o.rc}:\n{o.out[-3000:]}"
     assert "Traceback" not in o.out, o.out[-3000:]
 
 
@@ -291,7 +318,7 @@ def test_outputs_land_where_the_commands_say(outcomes):
         if "-o" not in o.words:
             continue
         out = o.cwd / o.words[o.words.index("-o") + 1]
-        assert out.is_dir(), (text, out)
+        assert out.is_dir() or (out.is_file() and out.stat().st_size > 0), (text, out)  # -o DIR or -o FILE
         if (out / "manifest.json").exists():
             files = _manifest_files(out / "x", o.cwd)
             assert files and all(f.is_file() for f in files), text

@@ -66,7 +66,7 @@ def test_artifacts_reader_and_relative_manifest(tmp_path):
     art = Artifacts(moved)
     assert art.source_path == tmp_path / "elsewhere" / "cube.glsl"
     assert art.programs == ["cube"]
-    assert art.descriptor("webgpu") == load(art_dir, "webgpu") == load_descriptor(moved / "cube/pipeline.webgpu.json",
+    assert art.descriptor("webgpu") == load(art_dir, "webgpu") == load_descriptor(moved / "cube.pipeline.webgpu.json",
                                                                                   "webgpu")
     assert art.shader("spirv", "vertex").read_bytes()[:4] == b"\x03\x02\x23\x07"
     assert art.program_reflection()["vertex_inputs"][0]["name"] == "position"

@@ -127,7 +127,7 @@ codegen = ["python"]
     wheel = next((proj / "dist").glob("mygame-*.whl"))
     z = zipfile.ZipFile(wheel)
     names = set(z.namelist())
-    for f in ("mygame/shaders/cube/cube/vertex.spirv.spv", "mygame/shaders/lights_array/manifest.json",
+    for f in ("mygame/shaders/cube/cube.vert.spv", "mygame/shaders/lights_array/manifest.json",
               "mygame/shaders/cube/cube_uniforms.py"):
         assert f in names, sorted(names)
     assert not any("include/lighting" in n for n in names)  # the include is not a unit of its own

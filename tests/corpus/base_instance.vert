@@ -1,4 +1,4 @@
-// feature: base_instance
+// feature: instance_index
 // gl_InstanceIndex picks a per-instance offset (GL targets: gl_InstanceID, base instance 0).
 #version 450
 layout(location = 0) in vec3 inPos;

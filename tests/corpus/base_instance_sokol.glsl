@@ -1,4 +1,4 @@
-// feature: base_instance
+// feature: instance_index
 // sokol-style instancing through gl_InstanceIndex (GL targets read gl_InstanceID).
 @vs vs
 layout(binding=0) uniform vs_params { mat4 mvp; };

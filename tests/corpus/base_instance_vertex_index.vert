@@ -1,4 +1,4 @@
-// feature: base_instance
+// feature: instance_index
 // gl_InstanceIndex and gl_VertexIndex together (a procedural instanced grid without vertex buffers).
 #version 450
 layout(location = 0) out vec2 outUV;

@@ -1,6 +1,6 @@
-// feature: compute, storage_buffers
-// cannot: glsl330 compute
-// cannot: essl300 compute
+// feature: compute_shader storage_buffer
+// cannot: glsl330 compute_shader
+// cannot: essl300 compute_shader
 // A histogram pass: each invocation counts one bin over a read-only storage buffer.
 #version 450
 layout(local_size_x = 256) in;

@@ -1,6 +1,6 @@
-// feature: compute, storage_buffers
-// cannot: glsl330 compute
-// cannot: essl300 compute
+// feature: compute_shader storage_buffer
+// cannot: glsl330 compute_shader
+// cannot: essl300 compute_shader
 // A particle update (the Vulkan compute-particles sample's shape): storage buffer of structs + a UBO.
 #version 450
 struct Particle { vec4 pos; vec4 vel; };

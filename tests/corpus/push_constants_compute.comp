@@ -1,6 +1,6 @@
-// feature: push_constants, compute, storage_buffers
-// cannot: glsl330 compute
-// cannot: essl300 compute
+// feature: push_constants compute_shader storage_buffer
+// cannot: glsl330 compute_shader
+// cannot: essl300 compute_shader
 // A compute shader whose element count and scale are push constants.
 #version 450
 layout(local_size_x = 64) in;

@@ -4,10 +4,10 @@
 // cannot: essl300 push_constants_std430
 // cannot: wgsl push_constants_std430
 // cannot: msl push_constants_std430
-// cannot: essl310 push_constants_std430
-// cannot: wgsl-wgpu push_constants_std430
 // cannot: hlsl5 push_constants_std430
 // cannot: hlsl6 push_constants_std430
+// (essl310 and wgsl-wgpu, which are not default targets, refuse it too:
+// tests/test_lowering.py)
 // Push constants with a float array: std430 strides it by 4 bytes, a std140 uniform buffer by 16.
 #version 450
 layout(location = 0) out vec4 outColor;

@@ -1,6 +1,6 @@
-// feature: spec_constants, compute, storage_buffers
-// cannot: glsl330 compute
-// cannot: essl300 compute
+// feature: spec_constants compute_shader storage_buffer
+// cannot: glsl330 compute_shader
+// cannot: essl300 compute_shader
 // The workgroup size is a specialization constant (local_size_x_id).
 #version 450
 layout(local_size_x_id = 0, local_size_y = 1) in;

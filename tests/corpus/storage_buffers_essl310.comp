@@ -1,6 +1,6 @@
-// feature: storage_buffers, compute
-// cannot: glsl330 compute
-// cannot: essl300 compute
+// feature: storage_buffer compute_shader
+// cannot: glsl330 compute_shader
+// cannot: essl300 compute_shader
 // A prefix-sum step over two storage buffers (what essl310 adds over essl300).
 #version 450
 layout(local_size_x = 64) in;

@@ -1,6 +1,6 @@
-// feature: storage_buffers
-// cannot: glsl330 storage_buffers
-// cannot: essl300 storage_buffers
+// feature: storage_buffer
+// cannot: glsl330 storage_buffer
+// cannot: essl300 storage_buffer
 // A read-only storage buffer of lights in a fragment shader.
 #version 450
 struct Light { vec4 position; vec4 color; };

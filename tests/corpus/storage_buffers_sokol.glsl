@@ -1,6 +1,6 @@
-// feature: storage_buffers
-// cannot: glsl330 storage_buffers
-// cannot: essl300 storage_buffers
+// feature: storage_buffer
+// cannot: glsl330 storage_buffer
+// cannot: essl300 storage_buffer
 // sokol-style vertex pulling from a storage buffer (sokol's vertexpull sample).
 @vs vs
 struct sb_vertex { vec4 pos; vec4 color; };

@@ -6,6 +6,8 @@ import argparse
 import os
 import sys
 
+from ._diagnostics import add_diagnostic_options
+
 
 def register(sub) -> None:
     p = sub.add_parser("scene", help="scene files: `prism scene init SHADER` writes a starting scene",
@@ -24,7 +26,7 @@ def register(sub) -> None:
     init.add_argument("--force", action="store_true", help="replace an existing scene file")
     init.add_argument("-I", dest="include_dirs", action="append", default=[], metavar="DIR",
                       help="include directory for the compile")
-    init.add_argument("--errfmt", choices=["gcc", "msvc", "json"], default="gcc")
+    add_diagnostic_options(init)
     p.set_defaults(run=run)
 
 

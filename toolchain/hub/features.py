@@ -88,6 +88,10 @@ FEATURES: dict[str, Feature] = {f.key: f for f in (
     Feature("early_fragment_tests", "forced early fragment tests", "layout", execution_modes=(_EXEC_EARLY_FRAGMENT_TESTS,),
             source=r"\bearly_fragment_tests\b"),
     Feature("texture_gather", "texture gathers", "call", opcodes=(96, 97), source=r"\btextureGather\w*\b"),
+    # refused by the emitters, which know the block or texture (back.CannotExpress), not found here:
+    Feature("storage_buffer", "storage buffers", "buffer"),
+    Feature("cube_map_array", "cube map arrays", "texture"),
+    Feature("push_constants_std430", "the std430 layout of push constants", "push-constant block"),
     Feature("texture_multisample", "multisampled textures", "texture", multisampled_texture=True, source=r"\b\w*sampler2DMS\w*\b|\btexture2DMS\w*\b"),
 )}
 

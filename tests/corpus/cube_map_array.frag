@@ -1,6 +1,6 @@
-// feature: cube_map_array_glsl330
-// cannot: essl300 cube_map_array_glsl330
-// cannot: wgsl cube_map_array_glsl330
+// feature: cube_map_array
+// cannot: essl300 cube_map_array
+// cannot: wgsl cube_map_array
 // A cube map array (reflection probes): GLSL 330 needs GL_ARB_texture_cube_map_array.
 #version 450
 layout(set = 0, binding = 0) uniform samplerCubeArray probes;
