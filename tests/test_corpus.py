@@ -438,3 +438,18 @@ def main(argv: list[str]) -> int:
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv[1:]))
+
+
+def test_targets_on_request_refuse_in_prisms_words():
+    """The targets that are not default (essl310, glsl410, glsl430, wgsl-wgpu, ...) carry no header
+    claims, but what they cannot express must still read as Prism's sentence, never a library's text."""
+    from toolchain.targets import all_targets, default_targets
+
+    extra = sorted(set(all_targets()) - set(default_targets()))
+    assert extra, "no target on request to check"
+    bad = []
+    for path in corpus_files():
+        for t, r in compile_file(path, extra).items():
+            bad += [f"{path.name} on {t}: {d.message[:200]}" for d in r.diagnostics
+                    if d.severity == "error" and f"target {t} cannot express " not in d.message]
+    assert not bad, "\n".join(bad)
