@@ -34,8 +34,7 @@ from ..errors import Diagnostic, PrismError, did_you_mean
 STAGE_SUFFIXES = (".vert", ".frag", ".comp", ".geom")
 KNOWN = {"sources", "targets", "out", "defines", "variants", "include_dirs", "optimize", "codegen", "cache",
          "spirv_version", "vulkan_version", "msl_version", "msl_ios", "jobs", "allow_outside_project",
-         "keep_going", "targets_for"}
-KNOWN |= {"exclude"}  # globs taken out of `sources`
+         "keep_going", "targets_for", "exclude"}  # exclude: globs taken out of `sources`
 
 
 @dataclass
