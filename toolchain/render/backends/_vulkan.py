@@ -249,6 +249,12 @@ def readback(ctx: VkContext, target: Target, texel_bytes: int = 4) -> np.ndarray
     return img
 
 
+def context_info(renderer: str, ctx: VkContext, init_ms: float) -> dict:
+    """A Vulkan renderer's probe dict (its `_info`): the device, driver and API version, the init time."""
+    return {"renderer": renderer, "device": ctx.device_name, "driver": ctx.driver, "api_version": ctx.api_version,
+            "init_ms": round(init_ms, 3)}
+
+
 def release(ctx: VkContext) -> None:
     ctx.destroy()
 

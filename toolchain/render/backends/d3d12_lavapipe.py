@@ -43,8 +43,7 @@ def _create_context() -> VkContext:
 
 
 def _info(ctx: VkContext, init_ms: float) -> dict:
-    return {"renderer": NAME, "device": ctx.device_name, "driver": ctx.driver, "api_version": ctx.api_version,
-            "init_ms": round(init_ms, 3)}
+    return _vulkan.context_info(NAME, ctx, init_ms)
 
 
 def _release(ctx: VkContext) -> None:
