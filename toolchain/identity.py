@@ -74,6 +74,26 @@ def toolchain_identity(upto: str = "cli") -> str:
     return _identity(upto, str(targets_dir()), _native_stat())
 
 
+def identity_stats(upto: str = "cli") -> list[list]:
+    """`[path, size, mtime_ns, ctime_ns, inode]` of every file `toolchain_identity(upto)` covers (modules,
+    profiles, the native core): what the native `prism-compile` checks, by stat alone, before it trusts a
+    record the Python side wrote (a direct cache entry, the compile server's address)."""
+    targets = str(targets_dir())
+    try:
+        profiles = sorted(os.path.join(targets, n) for n in os.listdir(targets) if n.endswith(".toml"))
+    except OSError:
+        profiles = []
+    natives = [os.path.join(PACKAGE, n) for n, *_ in _native_stat()]
+    out = []
+    for path in [p for p, _ in _package_files(upto)] + profiles + natives:
+        try:
+            st = os.stat(path)
+        except OSError:
+            continue
+        out.append([os.path.abspath(path), st.st_size, st.st_mtime_ns, st.st_ctime_ns, st.st_ino])
+    return out
+
+
 def _native_stat() -> tuple:
     out = []
     for name in sorted(os.listdir(PACKAGE)):

@@ -1,0 +1,39 @@
+//! `prism-compile ARGS...` is `prism compile ARGS...` with a native front door.
+//!
+//! A one-shot `prism compile` costs a Python interpreter and Prism's imports (~40 ms) before it can
+//! even look at the result cache or the warm compile server. This binary answers the two cases that
+//! need neither, and hands everything else to the Python CLI unchanged:
+//!
+//! 1. `direct`: an unchanged compile, answered from the result cache's direct entries (written by the
+//!    Python CLI: the exact argv, working directory and environment of a compile, the installed
+//!    toolchain by file stats, the sources by sha256, the pack of outputs);
+//! 2. `server`: a compile handed to the warm compile server (`toolchain/daemon.py`) over its Unix
+//!    socket, with this process's stdin/stdout/stderr passed along, so the server's fork writes its
+//!    summary and diagnostics straight to the caller;
+//! 3. `python`: otherwise (or on anything unexpected) it execs the Python CLI with the same arguments.
+//!
+//! Every path gives the same outputs, output text and exit status as the Python CLI would: the native
+//! paths only answer when they can prove it (`install` checks the toolchain's files are the ones the
+//! Python side recorded).
+
+mod direct;
+mod install;
+mod python;
+mod server;
+
+use std::ffi::OsString;
+
+fn main() {
+    let args: Vec<OsString> = std::env::args_os().skip(1).collect();
+    let answered = std::panic::catch_unwind(|| {
+        let inst = install::Install::find()?;
+        if let Some(code) = direct::answer(&inst, &args) {
+            return Some(code);
+        }
+        server::answer(&inst, &args)
+    });
+    match answered {
+        Ok(Some(code)) => std::process::exit(code),
+        _ => python::exec(&args),
+    }
+}
