@@ -84,8 +84,14 @@ def identity_stats(upto: str = "cli") -> list[list]:
     except OSError:
         profiles = []
     natives = [os.path.join(PACKAGE, n) for n, *_ in _native_stat()]
+    return stat_records([p for p, _ in _package_files(upto)] + profiles + natives)
+
+
+def stat_records(paths) -> list[list]:
+    """`[abs path, size, mtime_ns, ctime_ns, inode]` of each path that exists (symlinks followed): the
+    records `install::stats_match` of the native `prism-compile` compares."""
     out = []
-    for path in [p for p, _ in _package_files(upto)] + profiles + natives:
+    for path in paths:
         try:
             st = os.stat(path)
         except OSError:

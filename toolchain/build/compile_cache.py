@@ -17,10 +17,23 @@ A hit reads only the dependency record, the dependencies and the pack: no native
 modules. It writes the outputs with the same atomic writer as a compile (byte-identical trees), and the
 depfile and summary from the pack's metadata. Only successful compiles are stored; a pack that fails
 its checksum, or a dependency whose bytes changed, is a miss (the compile runs and stores a new pack).
+
+Direct entries (`direct/KK/DKEY.json`) let the native front door (`native/prism-compile`, src/direct.rs)
+answer an unchanged compile with no Python at all. Each compile this cache stores or answers also
+records, under DKEY = sha256(`direct_key_material`: the command line exactly as given, the working
+directory, the environment variables that can change a compile or its printed text, whether stdout and
+stderr are terminals), what the native side needs to replay it: the stats of the installed toolchain's
+files (`toolchain.identity.identity_stats`, plus the clang the MSL check runs and the PATH directories it
+is found in), the sha256 of every file the compile read, the pack's content key, the output directory,
+the depfile and its text, and exactly what the CLI printed. The native side trusts an entry only while
+every stat and every hash still matches and the pack passes its checksum; anything else is a miss and
+the Python CLI runs as before.
 """
 from __future__ import annotations
 
+import json
 import os
+import sys
 from pathlib import Path
 
 from .cache import Cache, hash_deps, toolchain_stamp
@@ -125,3 +138,115 @@ def store(cache: Cache, ik: str, bundle, files: dict[str, bytes]) -> None:
         cache.write_deps(ik, deps)
     except OSError:
         pass  # a cache that cannot be written only costs the next compile its hit
+
+
+# ---- direct entries (the native front door's records; mirrored by native/prism-compile/src/direct.rs) ----
+DIRECT_FORMAT = "prism-direct/1"
+# Environment variables that can change a compile or what it prints, besides every PRISM_* variable: the
+# cache's location (HOME, XDG_CACHE_HOME), clang's and the plug-ins' discovery (PATH, PYTHONPATH), colour
+# and terminal (errors.color_wanted and friends), Python's text encoding of what is printed.
+DIRECT_ENV = ("PATH", "HOME", "XDG_CACHE_HOME", "PYTHONPATH", "NO_COLOR", "FORCE_COLOR", "CLICOLOR",
+              "CLICOLOR_FORCE", "TERM", "PYTHONIOENCODING", "PYTHONUTF8", "LANG", "LC_ALL", "LC_CTYPE")
+# PRISM_* variables that are not in the key: where the launcher found Prism and its Python, and the
+# native side's own debugging line.
+DIRECT_ENV_IGNORED = ("PRISM_ROOT", "PRISM_PY", "PRISM_COMPILE_EXPLAIN")
+
+
+def direct_env_relevant(name: bytes) -> bool:
+    """Whether the environment variable `name` is part of a direct entry's key."""
+    if name.startswith(b"PRISM_"):
+        return name.decode("latin-1") not in DIRECT_ENV_IGNORED
+    return name.decode("latin-1") in DIRECT_ENV
+
+
+def direct_key_material(cwd: bytes, argv: list[bytes], env: dict[bytes, bytes], ttys: tuple[bool, bool]) -> bytes:
+    """THE byte string a direct entry's key hashes (direct.rs `key_material` builds the same; change both):
+
+        FORMAT NUL CWD NUL ARGC NUL (ARG NUL)*  (NAME=VALUE NUL)*  "tty" O E NUL
+
+    CWD the absolute working directory, ARGC the number of arguments after `compile` (decimal), each ARG
+    exactly as given, then each relevant variable (`direct_env_relevant`) that is set, sorted by name as
+    bytes, with PYTHONPATH as the user gave it to the launcher (an empty one is unset), and O/E `1` when
+    stdout/stderr is a terminal, else `0`."""
+    parts = [DIRECT_FORMAT.encode(), cwd, str(len(argv)).encode(), *argv]
+    parts += [k + b"=" + v for k, v in sorted(env.items()) if direct_env_relevant(k)]
+    parts.append(b"tty" + b"".join(b"1" if t else b"0" for t in ttys))
+    return b"\0".join(parts) + b"\0"
+
+
+def _user_pythonpath(value: bytes) -> bytes:
+    """PYTHONPATH without the checkout the launcher (`./prism`, prism-compile's Python fallback) put first."""
+    import toolchain
+
+    root = os.fsencode(os.path.dirname(os.path.dirname(os.path.abspath(toolchain.__file__))))
+    head, _, rest = value.partition(b":")
+    if head and os.path.realpath(head) == os.path.realpath(root):
+        return rest
+    return value
+
+
+def direct_key(argv: list[str]) -> str:
+    """The key of this process's `prism compile ARGV` (working directory, environment, terminals)."""
+    import hashlib
+
+    env = {k: v for k, v in os.environb.items() if direct_env_relevant(k)}
+    if b"PYTHONPATH" in env:
+        env[b"PYTHONPATH"] = _user_pythonpath(env[b"PYTHONPATH"])
+        if not env[b"PYTHONPATH"]:
+            del env[b"PYTHONPATH"]
+    ttys = (_isatty(sys.stdout), _isatty(sys.stderr))
+    material = direct_key_material(os.getcwdb(), [os.fsencode(a) for a in argv], env, ttys)
+    return hashlib.sha256(material).hexdigest()
+
+
+def _isatty(stream) -> bool:
+    try:
+        return stream is not None and stream.isatty()
+    except (OSError, ValueError):
+        return False
+
+
+def direct_path(cache_root: str | os.PathLike, dkey: str) -> Path:
+    return Path(cache_root) / "direct" / dkey[:2] / f"{dkey}.json"
+
+
+def _checker_stats(options: dict) -> list[list]:
+    """The stats that pin the clang the MSL check would run: the clang itself and every PATH directory
+    (a clang added or removed earlier in PATH changes one of them)."""
+    if not options.get("msl_check", True):
+        return []
+    from ..back.msl import clang
+    from ..identity import stat_records
+
+    paths = [d for d in os.environ.get("PATH", "").split(os.pathsep) if d]
+    cxx = clang.clang()
+    return stat_records(paths + ([os.path.realpath(cxx)] if cxx else []))
+
+
+def remember_direct(cached: tuple[str, str], argv: list[str], options: dict, out_dir: str,
+                    depfile: str | None, stderr: str) -> None:
+    """Write the direct entry of a successful compile this cache stored or answered: `argv` the arguments
+    after `compile`, `stderr` exactly what the CLI printed (nothing goes to stdout). Skipped (the next
+    call just runs Python) when the pack is not in the cache, a dependency is unreadable, or a path or the
+    text is not UTF-8; a cache that cannot be written only costs the native hit."""
+    from ..build_one import depfile_text
+    from ..identity import identity_stats
+    from .fsutil import write_file_atomic
+
+    cache = Cache(Path(cached[0]))
+    deps = cache.read_deps(cached[1])
+    if deps is None:
+        return
+    hashes = hash_deps(deps, Path("/"), {})
+    ck = Cache.content_key(cached[1], hashes)
+    if any(h is None for _, h in hashes) or not cache.has(ck):
+        return
+    entry = {"format": DIRECT_FORMAT, "stats": identity_stats("cli") + _checker_stats(options),
+             "deps": [[d, h] for d, h in hashes], "pack": ck, "out": out_dir, "depfile": depfile,
+             "depfile_text": depfile_text(os.path.join(out_dir, "manifest.json"), deps) if depfile else None,
+             "stdout": "", "stderr": stderr}
+    try:
+        data = json.dumps(entry, ensure_ascii=False).encode("utf-8")
+        write_file_atomic(direct_path(cache.root, direct_key(argv)), data)
+    except (OSError, UnicodeError):
+        pass

@@ -255,6 +255,7 @@ def run(args: argparse.Namespace) -> int:
             summary = compile_cache.restore(pack, out, depfile)
             if not args.quiet:
                 args.reporter.summary(summary)
+            _remember_direct(args, cached, options, out, depfile, summary)
             return 0
     from .. import daemon
 
@@ -291,4 +292,31 @@ def run(args: argparse.Namespace) -> int:
         raise PrismError(Diagnostic(file, line, col, answer["message"]))
     if not args.quiet:
         args.reporter.summary(summary)
+    if cached:
+        _remember_direct(args, cached, options, out, depfile, summary)
     return 0
+
+
+def _remember_direct(args: argparse.Namespace, cached: tuple[str, str], options: dict, out: str,
+                     depfile: str | None, summary: str) -> None:
+    """Record this successful, cached compile for the native front door (`compile_cache.remember_direct`),
+    with exactly the text the CLI prints for it: the reporter's, rendered the same way."""
+    import io
+    import sys
+
+    from ..build import compile_cache
+    from ..errors import Reporter
+
+    argv = getattr(args, "argv", None)
+    if not argv or argv[0] != "compile":
+        return
+    text = io.StringIO()
+    printed = Reporter(args.errfmt, args.color, stream=text)
+    if not args.quiet:
+        printed.summary(summary)
+    printed.close()
+    try:
+        stderr = text.getvalue().encode(sys.stderr.encoding or "utf-8", sys.stderr.errors or "strict").decode("utf-8")
+    except (UnicodeError, AttributeError, LookupError):
+        return
+    compile_cache.remember_direct(cached, argv[1:], options, out, depfile, stderr)
