@@ -183,6 +183,8 @@ def test_a_touched_toolchain_module_falls_back(run, project, tmp_path):
     for d in ("toolchain", "targets", "prism_runtime"):
         shutil.copytree(ROOT / d, inst / d, ignore=shutil.ignore_patterns("__pycache__"))
     args = ("cube.glsl", "-o", "out", "--targets", "spirv")
+    assert run(project, *args).returncode == 0  # the checkout's entry answers no other install
+    assert run(project, *args, root=inst, python=NOT_PYTHON).returncode == 1
     assert run(project, *args, root=inst, env={"PYTHONPATH": str(inst)}).returncode == 0
     assert run(project, *args, root=inst, python=NOT_PYTHON, env={"PYTHONPATH": str(inst)}).returncode == 0
     module = inst / "toolchain" / "commands" / "compile.py"

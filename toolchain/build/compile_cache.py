@@ -20,8 +20,8 @@ its checksum, or a dependency whose bytes changed, is a miss (the compile runs a
 
 Direct entries (`direct/KK/DKEY.json`) let the native front door (`native/prism-compile`, src/direct.rs)
 answer an unchanged compile with no Python at all. Each compile this cache stores or answers also
-records, under DKEY = sha256(`direct_key_material`: the command line exactly as given, the working
-directory, the environment variables that can change a compile or its printed text, whether stdout and
+records, under DKEY = sha256(`direct_key_material`: the install root, the command line exactly as given,
+the working directory, the environment variables that can change a compile or its printed text, whether stdout and
 stderr are terminals), what the native side needs to replay it: the stats of the installed toolchain's
 files (`toolchain.identity.identity_stats`, plus the clang the MSL check runs and the PATH directories it
 is found in), the sha256 of every file the compile read, the pack's content key, the output directory,
@@ -159,28 +159,35 @@ def direct_env_relevant(name: bytes) -> bool:
     return name.decode("latin-1") in DIRECT_ENV
 
 
-def direct_key_material(cwd: bytes, argv: list[bytes], env: dict[bytes, bytes], ttys: tuple[bool, bool]) -> bytes:
+def direct_key_material(root: bytes, cwd: bytes, argv: list[bytes], env: dict[bytes, bytes],
+                        ttys: tuple[bool, bool]) -> bytes:
     """THE byte string a direct entry's key hashes (direct.rs `key_material` builds the same; change both):
 
-        FORMAT NUL CWD NUL ARGC NUL (ARG NUL)*  (NAME=VALUE NUL)*  "tty" O E NUL
+        FORMAT NUL ROOT NUL CWD NUL ARGC NUL (ARG NUL)*  (NAME=VALUE NUL)*  "tty" O E NUL
 
-    CWD the absolute working directory, ARGC the number of arguments after `compile` (decimal), each ARG
+    ROOT the real path of the directory holding the `toolchain` package (two checkouts sharing a cache
+    never answer each other's compiles), CWD the absolute working directory, ARGC the number of
+    arguments after `compile` (decimal), each ARG
     exactly as given, then each relevant variable (`direct_env_relevant`) that is set, sorted by name as
     bytes, with PYTHONPATH as the user gave it to the launcher (an empty one is unset), and O/E `1` when
     stdout/stderr is a terminal, else `0`."""
-    parts = [DIRECT_FORMAT.encode(), cwd, str(len(argv)).encode(), *argv]
+    parts = [DIRECT_FORMAT.encode(), root, cwd, str(len(argv)).encode(), *argv]
     parts += [k + b"=" + v for k, v in sorted(env.items()) if direct_env_relevant(k)]
     parts.append(b"tty" + b"".join(b"1" if t else b"0" for t in ttys))
     return b"\0".join(parts) + b"\0"
 
 
-def _user_pythonpath(value: bytes) -> bytes:
-    """PYTHONPATH without the checkout the launcher (`./prism`, prism-compile's Python fallback) put first."""
+def _install_root() -> bytes:
+    """The real path of the directory holding the `toolchain` package this process runs."""
     import toolchain
 
-    root = os.fsencode(os.path.dirname(os.path.dirname(os.path.abspath(toolchain.__file__))))
+    return os.fsencode(os.path.realpath(os.path.dirname(os.path.dirname(os.path.abspath(toolchain.__file__)))))
+
+
+def _user_pythonpath(value: bytes) -> bytes:
+    """PYTHONPATH without the checkout the launcher (`./prism`, prism-compile's Python fallback) put first."""
     head, _, rest = value.partition(b":")
-    if head and os.path.realpath(head) == os.path.realpath(root):
+    if head and os.path.realpath(head) == _install_root():
         return rest
     return value
 
@@ -195,7 +202,7 @@ def direct_key(argv: list[str]) -> str:
         if not env[b"PYTHONPATH"]:
             del env[b"PYTHONPATH"]
     ttys = (_isatty(sys.stdout), _isatty(sys.stderr))
-    material = direct_key_material(os.getcwdb(), [os.fsencode(a) for a in argv], env, ttys)
+    material = direct_key_material(_install_root(), os.getcwdb(), [os.fsencode(a) for a in argv], env, ttys)
     return hashlib.sha256(material).hexdigest()
 
 

@@ -4,7 +4,8 @@
 //! result cache stores or answers, `CACHE/direct/KK/DKEY.json`: the stats of the installed toolchain's
 //! files, `[path, sha256]` of every file the compile read, the content key of the pack holding its
 //! outputs, the output directory, the depfile and its text, and exactly what the CLI printed. DKEY is the
-//! sha256 of `key_material` (the command line, working directory, relevant environment and terminals;
+//! sha256 of `key_material` (the install root, the command line, working directory, relevant environment
+//! and terminals;
 //! defined in `compile_cache.direct_key_material`, mirrored here byte for byte).
 //!
 //! This side answers only when every check holds: the toolchain's stats match, every dependency still
@@ -47,8 +48,8 @@ const MAX_ENTRY_BYTES: u64 = 16 << 20;
 type Miss = String;
 
 /// The exit status when this compile was answered from the cache, else None (nothing replaced).
-pub fn answer(_inst: &crate::install::Install, args: &[OsString]) -> Option<i32> {
-    match try_answer(args) {
+pub fn answer(inst: &crate::install::Install, args: &[OsString]) -> Option<i32> {
+    match try_answer(inst, args) {
         Ok(code) => Some(code),
         Err(why) => {
             crate::explain(&format!("direct: miss ({why})"));
@@ -57,7 +58,7 @@ pub fn answer(_inst: &crate::install::Install, args: &[OsString]) -> Option<i32>
     }
 }
 
-fn try_answer(args: &[OsString]) -> Result<i32, Miss> {
+fn try_answer(inst: &crate::install::Install, args: &[OsString]) -> Result<i32, Miss> {
     let off = std::env::var_os("PRISM_NO_CACHE").filter(|v| !v.is_empty() && v.as_bytes() != b"0");
     if off.is_some() {
         return Err("PRISM_NO_CACHE is set".into());
@@ -67,7 +68,9 @@ fn try_answer(args: &[OsString]) -> Result<i32, Miss> {
     }
     let cache = cache_dir().ok_or("no cache directory (HOME is unset)")?;
     let cwd = std::env::current_dir().map_err(|e| format!("no working directory: {e}"))?;
-    let material = key_material(cwd.as_os_str().as_bytes(), args, &key_env(), (isatty(1), isatty(2)));
+    let root = inst.root.canonicalize().map_err(|e| format!("{}: {e}", inst.root.display()))?;
+    let (root, dir) = (root.as_os_str().as_bytes(), cwd.as_os_str().as_bytes());
+    let material = key_material(root, dir, args, &key_env(), (isatty(1), isatty(2)));
     let dkey = hex(&Sha256::digest(&material));
     let path = cache.join("direct").join(&dkey[..2]).join(format!("{dkey}.json"));
     let entry = read_entry(&path).map_err(|why| format!("{why}; key {dkey}"))?;
@@ -131,9 +134,11 @@ fn key_env() -> Vec<(Vec<u8>, Vec<u8>)> {
 }
 
 /// `compile_cache.direct_key_material`, byte for byte:
-/// `FORMAT NUL CWD NUL ARGC NUL (ARG NUL)* (NAME=VALUE NUL)* "tty" O E NUL`.
-fn key_material(cwd: &[u8], args: &[OsString], env: &[(Vec<u8>, Vec<u8>)], ttys: (bool, bool)) -> Vec<u8> {
-    let mut parts: Vec<Vec<u8>> = vec![FORMAT.as_bytes().to_vec(), cwd.to_vec(), args.len().to_string().into_bytes()];
+/// `FORMAT NUL ROOT NUL CWD NUL ARGC NUL (ARG NUL)* (NAME=VALUE NUL)* "tty" O E NUL` (ROOT: the install
+/// root's real path).
+fn key_material(root: &[u8], cwd: &[u8], args: &[OsString], env: &[(Vec<u8>, Vec<u8>)], ttys: (bool, bool)) -> Vec<u8> {
+    let mut parts: Vec<Vec<u8>> =
+        vec![FORMAT.as_bytes().to_vec(), root.to_vec(), cwd.to_vec(), args.len().to_string().into_bytes()];
     parts.extend(args.iter().map(|a| a.as_bytes().to_vec()));
     parts.extend(env.iter().map(|(k, v)| [k.as_slice(), b"=", v.as_slice()].concat()));
     parts.push([b"tty".as_slice(), if ttys.0 { b"1" } else { b"0" }, if ttys.1 { b"1" } else { b"0" }].concat());
@@ -424,7 +429,8 @@ mod tests {
     fn key_material_layout() {
         let args = [OsString::from("a.glsl"), OsString::from("-q")];
         let env = vec![(b"PATH".to_vec(), b"/bin".to_vec())];
-        assert_eq!(key_material(b"/w", &args, &env, (false, true)), b"prism-direct/1\0/w\x002\0a.glsl\0-q\0PATH=/bin\0tty01\0".to_vec());
+        let want = b"prism-direct/1\0/r\0/w\x002\0a.glsl\0-q\0PATH=/bin\0tty01\0".to_vec();
+        assert_eq!(key_material(b"/r", b"/w", &args, &env, (false, true)), want);
     }
 
     #[test]
