@@ -179,9 +179,9 @@ def direct_key_material(root: bytes, cwd: bytes, argv: list[bytes], env: dict[by
 
 def _install_root() -> bytes:
     """The real path of the directory holding the `toolchain` package this process runs."""
-    import toolchain
+    from ..identity import PACKAGE  # resolved
 
-    return os.fsencode(os.path.realpath(os.path.dirname(os.path.dirname(os.path.abspath(toolchain.__file__)))))
+    return os.fsencode(str(PACKAGE.parent))
 
 
 def _user_pythonpath(value: bytes) -> bytes:
