@@ -11,7 +11,9 @@
      interpreter, imports, glslang's built-in tables, the GLSL re-parse, the MSL clang check (its
      verdicts stay cached by content: a row below shows a first compile of new MSL);
    - Prism answered by the warm compile server (toolchain/daemon.py, --no-cache);
-   - Prism cache hit: an unchanged re-compile answered by the result cache (toolchain/build/compile_cache.py);
+   - Prism cache hit: an unchanged re-compile answered by the result cache (toolchain/build/compile_cache.py)
+     — through `./prism`, by the native front door native/prism-compile from the cache's direct entries,
+     with no Python process (where ci/bootstrap built it; else by the Python CLI);
    - sokol-shdc per file, when a built sokol-shdc is on PATH.
    Each row gives wall-clock median/min/max, the CPU time (user+sys of the process tree) and the ratio
    to the stock chain, judged against issue 20's thresholds (cold <= 0.5x, warm <= 0.25x, hit <= 0.1x).
