@@ -319,3 +319,29 @@ def test_the_launcher_runs_the_binary(front, project, tmp_path):
     assert explained(runs[0]).startswith("direct: miss (no entry") and explained(runs[1]).startswith("direct: hit")
     help_ = subprocess.run([str(ROOT / "prism"), "--help"], env=env, capture_output=True, text=True, timeout=120)
     assert help_.returncode == 0 and "prism-compile" not in help_.stderr + help_.stdout
+
+
+def test_the_launcher_runs_python_when_the_binary_is_missing(project, tmp_path):
+    """A checkout without native/prism-compile built (no cargo): `./prism compile` is the Python CLI."""
+    co = tmp_path / "checkout"
+    (co / "ci").mkdir(parents=True)
+    shutil.copy(ROOT / "prism", co / "prism")
+    for f in ("ready", "native-cache"):
+        shutil.copy(ROOT / "ci" / f, co / "ci" / f)
+    (co / "ci" / "bootstrap").write_text("#!/bin/sh\necho 'the set-up was not recorded: ci/bootstrap ran' >&2\nexit 1\n")
+    (co / "ci" / "bootstrap").chmod(0o755)
+    (co / "native" / "prism-compile").mkdir(parents=True)
+    for d in ("toolchain", "targets", "prism_runtime", "pyproject.toml", "native/Cargo.toml", "native/Cargo.lock",
+              "native/build.rs", "native/src", "native/prism-compile/Cargo.toml", "native/prism-compile/Cargo.lock",
+              "native/prism-compile/src"):  # what ci/ready's facts name, but the binary
+        (co / d).symlink_to(ROOT / d)
+    write = subprocess.run(["bash", "-c", f'. ci/ready && prism_ready_write "$PWD" {sys.executable}'], cwd=co)
+    assert write.returncode == 0
+    env = {k: v for k, v in os.environ.items() if not k.startswith("PRISM_")}
+    env.update(PRISM_COMPILE_CACHE=str(tmp_path / "cache"), PRISM_NO_DAEMON="1", PRISM_NO_CACHE="0",
+               PRISM_COMPILE_EXPLAIN="1")
+    for _ in range(2):  # a compile, then the Python result cache's hit
+        r = subprocess.run([str(co / "prism"), "compile", "cube.glsl", "-o", "out", "--targets", "spirv"],
+                           cwd=project, env=env, capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0 and r.stderr.startswith("prism: cube.glsl: 1 program(s)"), r.stderr
+        assert "prism-compile" not in r.stderr and (project / "out" / "manifest.json").is_file()
