@@ -199,7 +199,7 @@ fn entry_from(obj: &Map<String, Value>) -> Option<Entry> {
         _ => return None,
     };
     let (pack, out) = (text("pack")?, text("out")?);
-    if !is_key(&pack) || out.is_empty() || out.contains('\0') {
+    if deps.is_empty() || !is_key(&pack) || out.is_empty() || out.contains('\0') {
         return None;
     }
     Some(Entry { stats: obj.get("stats")?.clone(), deps, pack, out, depfile, stdout: text("stdout")?, stderr: text("stderr")? })
@@ -230,7 +230,7 @@ fn parse_pack(data: &[u8]) -> Option<Vec<(String, &[u8])>> {
     let header: Value = serde_json::from_slice(&rest[..nl]).ok()?;
     let body = &rest[nl + 1..];
     let header = header.as_object()?;
-    if !header.get("meta").map_or(true, Value::is_object) || header.get("sha256")?.as_str()? != hex(&Sha256::digest(body)) {
+    if !header.get("meta").is_none_or(Value::is_object) || header.get("sha256")?.as_str()? != hex(&Sha256::digest(body)) {
         return None;
     }
     let mut files: Vec<(String, &[u8])> = Vec::new();
