@@ -13,7 +13,8 @@
    - Prism answered by the warm compile server (toolchain/daemon.py, --no-cache);
    - Prism cache hit: an unchanged re-compile answered by the result cache (toolchain/build/compile_cache.py)
      — through `./prism`, by the native front door native/prism-compile from the cache's direct entries,
-     with no Python process (where ci/bootstrap built it; else by the Python CLI);
+     with no Python process (where ci/bootstrap built it; else by the Python CLI), and then the
+     Python CLI's own hit beside it (the interpreter ./prism runs, straight, same cache);
    - sokol-shdc per file, when a built sokol-shdc is on PATH.
    Each row gives wall-clock median/min/max, the CPU time (user+sys of the process tree) and the ratio
    to the stock chain, judged against issue 20's thresholds (cold <= 0.5x, warm <= 0.25x, hit <= 0.1x).
@@ -49,6 +50,7 @@ sys.path.insert(0, str(ROOT))
 CLI_TARGETS = [("glsl330", ["--version", "330", "--no-es"]), ("glsl450", ["--version", "450", "--no-es"]),
                ("essl300", ["--version", "300", "--es"]), ("msl", ["--msl"]),
                ("hlsl5", ["--hlsl", "--shader-model", "50"]), ("hlsl6", ["--hlsl", "--shader-model", "60"])]
+FRONT_DOOR = ROOT / "native" / "prism-compile" / "target" / "release" / "prism-compile"  # ./prism compile's
 THRESHOLDS = {"cold": 0.5, "warm": 0.25, "hit": 0.1}  # issue 20: Prism / stock chain, wall-clock medians
 
 
@@ -188,6 +190,13 @@ def cube_rows(cube: Path, tmp: Path, repeat: int) -> dict[str, tuple[list[float]
         "hit": dict(base, PRISM_NO_DAEMON="1", PRISM_COMPILE_CACHE=str(tmp / "compile-cache")),
     }
     outs = {mode: tmp / f"cube-{mode}" for mode in env}
+    # with the native front door built, the hit row is its answer: the Python CLI's own hit beside it
+    python_hit = None
+    if FRONT_DOOR.is_file():
+        ready = ROOT / ".prism-ready"
+        py = ready.read_text().splitlines()[0] if ready.is_file() else sys.executable
+        python_hit = [py, "-S", "-c", "import sys; from toolchain.cli import main; sys.exit(main())", "compile",
+                      str(cube), "-q", "-o", str(tmp / "cube-hit-python")]
     for mode, e in env.items():  # prime: a server left behind, a cache filled, the MSL verdicts cached
         r = subprocess.run(prism + ["-o", str(outs[mode])], env=e, capture_output=True, text=True)
         if r.returncode:
@@ -220,6 +229,11 @@ def cube_rows(cube: Path, tmp: Path, repeat: int) -> dict[str, tuple[list[float]
             if r.returncode:
                 raise SystemExit(f"prism compile ({mode}) failed:\n{r.stderr}")
             add(mode, wall, cpu)
+        if python_hit:
+            wall, cpu, r = timed(python_hit, dict(env["hit"], PYTHONPATH=str(ROOT)))
+            if r.returncode:
+                raise SystemExit(f"prism compile (Python hit) failed:\n{r.stderr}")
+            add("hit-python", wall, cpu)
         fresh = dict(env["cold"], PRISM_CACHE_DIR=str(tmp / f"msl-fresh-{len(rows['stock'][0])}"))
         wall, cpu, r = timed(prism + ["-o", str(outs["cold"])], fresh)
         add("cold-new-msl", wall, cpu)
@@ -227,7 +241,7 @@ def cube_rows(cube: Path, tmp: Path, repeat: int) -> dict[str, tuple[list[float]
             wall, cpu, r = timed([sokol, "--input", str(cube), "--output", str(tmp / "cube.h"),
                                   "--slang", "glsl410:glsl300es:metal_macos:hlsl5:wgsl:spirv_vk"])
             add("sokol-shdc", wall, cpu)
-    same = [tree(outs[m]) for m in env]
+    same = [tree(outs[m]) for m in env] + ([tree(tmp / "cube-hit-python")] if python_hit else [])
     if not all(t == same[0] for t in same):
         raise SystemExit("the cold, warm and cached compiles wrote different outputs")
     return rows
@@ -241,7 +255,8 @@ def report_cube(rows: dict, repeat: int) -> bool:
     """Print the cube table; True when every threshold is met."""
     stock = statistics.median(rows["stock"][0])
     names = {"stock": f"stock CLI chain ({9 * 2} processes)", "cold": "Prism cold (no server, no cache)",
-             "warm": "Prism, warm compile server", "hit": "Prism, result-cache hit",
+             "warm": "Prism, warm compile server", "hit": "Prism, result-cache hit" + (
+                 " (native)" if "hit-python" in rows else ""), "hit-python": "Prism, result-cache hit, Python CLI",
              "cold-new-msl": "Prism cold, MSL clang check not cached", "sokol-shdc": "sokol-shdc (per file)"}
     print(f"cube (shaders/cube.glsl, every default target), one `./prism compile` process each, process start "
           f"included; {repeat} interleaved rounds, medians:")
