@@ -21,8 +21,9 @@ its checksum, or a dependency whose bytes changed, is a miss (the compile runs a
 Direct entries (`direct/KK/DKEY.json`) let the native front door (`native/prism-compile`, src/direct.rs)
 answer an unchanged compile with no Python at all. Each compile this cache stores or answers also
 records, under DKEY = sha256(`direct_key_material`: the install root, the command line exactly as given,
-the working directory, the environment variables that can change a compile or its printed text, whether stdout and
-stderr are terminals), what the native side needs to replay it: the stats of the installed toolchain's
+the working directory, the environment variables that can change a compile or its printed text, whether
+stdout and stderr are terminals), what the native side needs to replay it: the stats of the installed
+toolchain's
 files (`toolchain.identity.identity_stats`, plus the clang the MSL check runs and the PATH directories it
 is found in), the sha256 of every file the compile read, the pack's content key, the output directory,
 the depfile and its text, and exactly what the CLI printed. The native side trusts an entry only while
@@ -166,11 +167,10 @@ def direct_key_material(root: bytes, cwd: bytes, argv: list[bytes], env: dict[by
         FORMAT NUL ROOT NUL CWD NUL ARGC NUL (ARG NUL)*  (NAME=VALUE NUL)*  "tty" O E NUL
 
     ROOT the real path of the directory holding the `toolchain` package (two checkouts sharing a cache
-    never answer each other's compiles), CWD the absolute working directory, ARGC the number of
-    arguments after `compile` (decimal), each ARG
-    exactly as given, then each relevant variable (`direct_env_relevant`) that is set, sorted by name as
-    bytes, with PYTHONPATH as the user gave it to the launcher (an empty one is unset), and O/E `1` when
-    stdout/stderr is a terminal, else `0`."""
+    never answer each other's compiles), CWD the absolute working directory, ARGC the number of arguments
+    after `compile` (decimal), each ARG exactly as given, then each relevant variable
+    (`direct_env_relevant`) that is set, sorted by name as bytes, with PYTHONPATH as the user gave it to
+    the launcher (an empty one is unset), and O/E `1` when stdout/stderr is a terminal, else `0`."""
     parts = [DIRECT_FORMAT.encode(), root, cwd, str(len(argv)).encode(), *argv]
     parts += [k + b"=" + v for k, v in sorted(env.items()) if direct_env_relevant(k)]
     parts.append(b"tty" + b"".join(b"1" if t else b"0" for t in ttys))
@@ -219,7 +219,8 @@ def direct_path(cache_root: str | os.PathLike, dkey: str) -> Path:
 
 def _checker_stats(options: dict) -> list[list]:
     """The stats that pin the clang the MSL check would run: the clang itself and every PATH directory
-    (a clang added or removed earlier in PATH changes one of them)."""
+    (a clang added or removed earlier in PATH changes one of them; a PATH directory that does not exist
+    yet is not watched)."""
     if not options.get("msl_check", True):
         return []
     from ..back.msl import clang
