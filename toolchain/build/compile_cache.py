@@ -23,10 +23,9 @@ answer an unchanged compile with no Python at all. Each compile this cache store
 records, under DKEY = sha256(`direct_key_material`: the install root, the command line exactly as given,
 the working directory, the environment variables that can change a compile or its printed text, whether
 stdout and stderr are terminals), what the native side needs to replay it: the stats of the installed
-toolchain's
-files (`toolchain.identity.identity_stats`, plus the clang the MSL check runs and the PATH directories it
-is found in), the sha256 of every file the compile read, the pack's content key, the output directory,
-the depfile and its text, and exactly what the CLI printed. The native side trusts an entry only while
+toolchain's files (`toolchain.identity.identity_stats`, plus the clang the MSL check runs and the PATH
+directories it is found in), the sha256 of every file the compile read, the pack's content key, the
+output directory, the depfile and its text, and exactly what the CLI printed. The native side trusts an entry only while
 every stat and every hash still matches and the pack passes its checksum; anything else is a miss and
 the Python CLI runs as before.
 """
