@@ -201,7 +201,7 @@ def test_every_option_of_every_subcommand_has_help():
 # ---- --errfmt json -----------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("daemon", [False, True])
-def test_errfmt_json_is_one_document_with_and_without_the_server(tmp_path, daemon, monkeypatch):
+def test_errfmt_json_is_one_document_with_and_without_the_server(tmp_path, daemon, monkeypatch, capfd):
     (tmp_path / "bad.frag").write_text(FRAG)
     (tmp_path / "a.frag").write_text(GOOD_FRAG)
     env, run, no = {}, None, ([] if daemon else ["--no-daemon"])
@@ -218,10 +218,11 @@ def test_errfmt_json_is_one_document_with_and_without_the_server(tmp_path, daemo
         from toolchain import daemon as server
 
         monkeypatch.setenv("XDG_RUNTIME_DIR", str(run))  # the server itself answers these diagnostics
-        answer = server.request_compile({"sources": ["bad.frag"], "out": "out", "options": {}, "depfile": None,
-                                         "codegen": None, "cwd": str(tmp_path)})
-        assert answer == {"status": "error", "diagnostics": [{"file": "bad.frag", "line": 4, "col": 18, "message":
-                          "'nope': undeclared identifier", "severity": "error"}]}
+        monkeypatch.chdir(tmp_path)
+        answer = server.request(["bad.frag", "-o", "out", "--errfmt", "json"])
+        assert answer == {"status": "exit", "code": 1}, answer
+        assert json.loads(capfd.readouterr().err) == {"diagnostics": [{
+            "file": "bad.frag", "line": 4, "col": 18, "message": "'nope': undeclared identifier", "severity": "error"}]}
     outs = {}
     for colour in ("never", "always"):
         r = _here(tmp_path, "compile", "bad.frag", "-o", "out", "--errfmt", "json", "--color", colour, *no, env=env)

@@ -15,7 +15,7 @@ def _files(d):
     return {p.relative_to(d): p.read_bytes() for p in sorted(d.rglob("*")) if p.is_file()}
 
 
-def test_server_answers_like_a_local_compile(tmp_path, write, monkeypatch):
+def test_server_answers_like_a_local_compile(tmp_path, write, monkeypatch, capfd):
     run = Path(tempfile.mkdtemp(prefix="prt", dir="/tmp"))  # short: AF_UNIX socket paths are limited
     env = {"PRISM_NO_DAEMON": "0", "XDG_RUNTIME_DIR": str(run), "PRISM_DAEMON_IDLE": "20"}
     r = prism("compile", CUBE, "-o", tmp_path / "cold", env=env)  # no server yet: local, then one starts
@@ -28,13 +28,14 @@ def test_server_answers_like_a_local_compile(tmp_path, write, monkeypatch):
         time.sleep(0.1)
     assert sockets, "no compile server was started"
     time.sleep(0.5)
-    # The server really answers (this is what the client does first).
+    # The server really answers (this is what the client does first): it writes to our stderr.
     from toolchain import daemon
     monkeypatch.setenv("XDG_RUNTIME_DIR", str(run))
-    direct = daemon.request_compile({"sources": [str(CUBE)], "out": str(tmp_path / "direct"), "options": {},
-                                     "depfile": None, "codegen": None, "cwd": str(tmp_path)})
-    assert direct is not None and direct["status"] == "ok", direct
+    monkeypatch.chdir(tmp_path)
+    answer = daemon.request([str(CUBE), "-o", "direct", "--no-cache"])
+    assert answer == {"status": "exit", "code": 0}, answer
     assert (tmp_path / "direct" / "manifest.json").exists()
+    assert capfd.readouterr().err.startswith(f"prism: {CUBE}: 1 program(s)")
     r = prism("compile", CUBE, "-o", tmp_path / "warm", env=env)
     assert r.returncode == 0, r.stderr
     local = prism("compile", CUBE, "-o", tmp_path / "local", "--no-daemon")

@@ -436,7 +436,7 @@ def test_12_a_directory_others_can_write_is_not_used(runtime, tmp_path):
     user = runtime / f"prism-{os.getuid()}"
     user.mkdir(mode=0o777)
     os.chmod(user, 0o777)  # pre-created by someone else, world-writable
-    assert daemon.request_compile({"sources": []}) is None
+    assert daemon.request(["s.glsl"]) is None
     daemon.serve()  # refuses to serve there: returns at once, binds nothing
     assert not list(user.iterdir())
     (tmp_path / "s.glsl").write_text(SIMPLE)
@@ -458,7 +458,8 @@ def _fake_server(path: Path, answer: bytes) -> socket.socket:
                 conn, _ = srv.accept()
             except OSError:
                 return
-            conn.recv(1 << 20)
+            while conn.recv(1 << 20):  # the whole request, to the client's end of writing
+                pass
             conn.sendall(answer)
             conn.close()
 
@@ -467,17 +468,26 @@ def _fake_server(path: Path, answer: bytes) -> socket.socket:
 
 
 @pytest.mark.parametrize("answer", [
-    b'{"status": "ok", "summary": "x", "unexpected": 1}', b'{"status": "error", "diagnostics": [{"file": 1}]}',
-    b'{"status": "error", "diagnostics": []}', b"[1, 2]", b"not json", b'{"status": "weird"}', b"\xff\xfe",
+    b'{"status": "exit", "code": 0, "unexpected": 1}', b'{"status": "exit", "code": 256}',
+    b'{"status": "exit", "code": true}', b'{"status": "crash", "message": 1}', b"[1, 2]", b"not json",
+    b'{"status": "weird"}', b"\xff\xfe", b"",
 ])
-def test_12_a_malformed_answer_means_no_server(runtime, tmp_path, answer):
+def test_12_a_malformed_answer_is_no_server_before_acceptance_and_lost_after(runtime, tmp_path, answer,
+                                                                               monkeypatch):
     from toolchain import daemon
 
+    monkeypatch.chdir(tmp_path)
     path = daemon.socket_path()
     path.parent.mkdir(mode=0o700, exist_ok=True)
     srv = _fake_server(path, answer)
     try:
-        assert daemon.request_compile({"sources": ["s.glsl"], "cwd": str(tmp_path)}) is None
+        assert daemon.request(["s.glsl"]) is None  # nothing was done: the client compiles locally
+    finally:
+        srv.close()
+    path.unlink()
+    srv = _fake_server(path, daemon.ACCEPTED + answer)
+    try:  # the server took the fds and may have written: reported, never compiled a second time
+        assert daemon.request(["s.glsl"]) == {"status": "lost"}
     finally:
         srv.close()
 
@@ -497,9 +507,10 @@ def _serve_in_background(runtime: Path) -> subprocess.Popen:
     return proc
 
 
-def test_12_server_is_concurrent_applies_the_umask_and_its_forks_exit(runtime, tmp_path):
+def test_12_server_is_concurrent_applies_the_umask_and_its_forks_exit(runtime, tmp_path, monkeypatch):
     from toolchain import daemon
 
+    monkeypatch.chdir(tmp_path)
     proc = _serve_in_background(runtime)
     try:
         path = daemon.socket_path()
@@ -508,13 +519,17 @@ def test_12_server_is_concurrent_applies_the_umask_and_its_forks_exit(runtime, t
         hung.connect(str(path))
         abandoned = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)  # sends, then leaves before the answer
         abandoned.connect(str(path))
-        abandoned.sendall(json.dumps({"sources": [str(SHADERS / "cube.glsl")], "out": str(tmp_path / "a"),
-                                      "options": {}, "cwd": str(tmp_path)}).encode())
+        socket.send_fds(abandoned, [json.dumps({"argv": [str(SHADERS / "cube.glsl"), "-o", str(tmp_path / "a")],
+                                                "cwd": str(tmp_path), "umask": 0o022, "env": {}}).encode()],
+                        [0, 1, 2])
         abandoned.close()
         (tmp_path / "s.glsl").write_text(SIMPLE)
-        answer = daemon.request_compile({"sources": ["s.glsl"], "out": "out", "options": {"targets": ["spirv"]},
-                                         "cwd": str(tmp_path), "umask": 0o027})
-        assert answer == {"status": "ok", "summary": answer["summary"]}, answer  # served while one hangs
+        mask = os.umask(0o027)
+        try:
+            answer = daemon.request(["s.glsl", "-o", "out", "--targets", "spirv", "-q", "--no-cache"])
+        finally:
+            os.umask(mask)
+        assert answer == {"status": "exit", "code": 0}, answer  # served while one hangs
         assert _modes(tmp_path / "out") == {("d", 0o750), ("f", 0o640)}
         hung.close()
         deadline = time.monotonic() + 30
@@ -522,9 +537,8 @@ def test_12_server_is_concurrent_applies_the_umask_and_its_forks_exit(runtime, t
             time.sleep(0.05)
         assert not _children(proc.pid), "a request's fork outlived its request"
         assert proc.poll() is None
-        again = daemon.request_compile({"sources": ["s.glsl"], "out": "out2", "options": {"targets": ["spirv"]},
-                                        "cwd": str(tmp_path)})
-        assert again is not None and again["status"] == "ok"  # the server still serves, and only it
+        again = daemon.request(["s.glsl", "-o", "out2", "--targets", "spirv", "-q"])
+        assert again == {"status": "exit", "code": 0}  # the server still serves, and only it
     finally:
         proc.terminate()
         proc.wait(timeout=10)
@@ -540,8 +554,8 @@ def test_12_a_slow_request_does_not_hold_back_another_answer(runtime, tmp_path):
         answers: dict[str, dict | None] = {}
 
         def ask(name: str, src: str) -> None:
-            answers[name] = daemon.request_compile({"sources": [src], "out": f"out-{name}", "cwd": str(tmp_path),
-                                                    "options": {}})
+            answers[name] = daemon.request([str(tmp_path / src), "-q", "--no-cache",
+                                            "-o", str(tmp_path / f"out-{name}")])
 
         (tmp_path / "many.glsl").write_text(SIMPLE + "".join(f"@program p{i} vs fs\n" for i in range(60)))
         fast = threading.Thread(target=ask, args=("fast", "many.glsl"))  # a second or so
@@ -552,7 +566,7 @@ def test_12_a_slow_request_does_not_hold_back_another_answer(runtime, tmp_path):
             time.sleep(0.01)
         slow.start()  # forked while the fast one is compiling: it must not keep the fast one's socket
         fast.join(timeout=120)
-        assert answers.get("fast") and answers["fast"]["status"] == "ok", answers
+        assert answers.get("fast") == {"status": "exit", "code": 0}, answers
         assert _children(proc.pid) and "slow" not in answers, "the fast answer waited for the slow request"
         slow.join(timeout=120)
         assert answers["slow"]["status"] == "crash" and "glslang exceeded" in answers["slow"]["message"]

@@ -97,6 +97,7 @@ def _main(argv: list[str] | None) -> int:
 
     reporter = Reporter(getattr(args, "errfmt", "gcc"), getattr(args, "color", "auto"))
     args.reporter = reporter
+    args.argv = list(args_in)  # the command line as given (`prism compile` keys its direct cache entries on it)
     try:
         return int(args.run(args) or 0)
     except PrismError as exc:

@@ -3,20 +3,33 @@
 A cold `prism compile` pays for the interpreter, Prism's imports and, above all, glslang building its
 built-in symbol tables (Vulkan GLSL 450 for the hub, GL 450/330 and ES 300 for the output re-parse):
 ~0.3 s for the cube, of which the compile itself is ~15 ms. So after a cold compile, `prism compile`
-leaves a server behind (like a build daemon): it has loaded the native core and warmed every table,
-and serves later calls over a per-user Unix socket. Each request is compiled in a FORK of the warm
-server (a C++ abort kills only that fork and is reported as "internal error in <library>"), with the
-client's working directory and umask; the answer is the same summary or located diagnostics as a local
-compile.
+leaves a server behind (like a build daemon): it has loaded the native core, imported the CLI and warmed
+every table, and serves later calls over a per-user Unix socket.
+
+One request form, for both clients (the Python CLI here, the native `prism-compile` in
+native/prism-compile/src/server.rs): the client passes its stdin, stdout and stderr (SCM_RIGHTS) and a
+JSON request `{"argv": [the arguments after `compile`], "cwd", "umask", "env": {its environment}}`, then
+shuts down writing. A FORK of the warm server takes the request (answering `ACCEPTED`, one byte, before
+it touches the fds), puts the fds on 0/1/2, takes the client's environment (with PRISM_NO_DAEMON=1: a
+fork never starts a server), working directory and umask, and runs the ordinary CLI,
+`toolchain.cli.main(["compile", *argv])` — parsing, the result cache, diagnostics, --errfmt/--color and
+exit status are exactly a local compile's — then answers `{"status": "exit", "code": N}`. A C++ abort
+kills only that fork; the server answers `{"status": "crash", "message", "where"}` for it (also for a
+request over its time budget), which the client reports as a local compile would
+(`toolchain.commands.compile.server_failure`).
 
 - The socket name is keyed on the content of Prism's own files (toolchain/*.py, the native library, the
-  target profiles) and the interpreter, so a changed checkout never talks to an old server.
+  target profiles) and the interpreter, so a changed checkout never talks to an old server. The native
+  client finds it without Python through the address record `native-KEY.json` beside it (`record_path`):
+  the socket, the server's pid, its time budget, the environment variables it read at start, and the
+  `identity_stats` of the files it runs (trusted only while every stat still matches).
 - The socket's directory must be the user's own, mode 0700 (else no server is used or started); the
   server answers only peers of its own uid, and the client talks only to a server of its own uid.
 - Requests are served concurrently, each in its fork, at most `MAX_ACTIVE` at once (more wait in the
   listen backlog); each library call has the pool's time budget and each request `REQUEST_SECONDS`.
   A fork always exits: it never returns into the server's loop.
-- Anything unexpected in an answer (or no answer in time) makes the client compile locally.
+- A client that gets no `ACCEPTED` (no server, a refused or malformed request) compiles locally: nothing
+  was written. After `ACCEPTED` it reports what the server answers, or that it answered nothing.
 - The server exits after PRISM_DAEMON_IDLE seconds without a request (default 900).
 - PRISM_NO_DAEMON=1 (or `prism compile --no-daemon`) compiles locally and starts nothing.
 This module is imported by the client on every call: keep its imports light.
@@ -39,8 +52,12 @@ IDLE_ENV, OFF_ENV = "PRISM_DAEMON_IDLE", "PRISM_NO_DAEMON"
 REQUEST_SECONDS = float(os.environ.get("PRISM_DAEMON_TIMEOUT", "120"))
 MAX_ACTIVE = 8
 READ_SECONDS = 5.0  # for a client to send its request
-_MAX_REQUEST = 1 << 20
-_DIAGNOSTIC_FIELDS = {"file": str, "line": int, "col": int, "message": str, "severity": str}
+ACCEPTED = b"A"  # the fork's first byte: it took the request (and the client's fds)
+# read once when the server starts: a client whose values differ does not use its address record
+RECORD_ENV = ("PRISM_TARGETS_DIR", "PRISM_LIBRARY_TIMEOUT", "PRISM_WORKER_MEMORY_MB", "PRISM_DAEMON_TIMEOUT")
+_MAX_REQUEST = 4 << 20
+_serving: int | None = None  # in a request's fork: the pipe to the server (see `announce`)
+_parser = None  # the server's `prism compile` parser, built once (`_warm`)
 
 
 def enabled() -> bool:
@@ -107,19 +124,13 @@ def _recv_all(sock: socket.socket, limit: int | None = None) -> bytes:
 # ---- client ---------------------------------------------------------------------------------------
 
 def valid_answer(answer) -> dict | None:
-    """The answer if it has exactly the shape a server sends, else None (compile locally)."""
+    """The answer if it has exactly the shape a server sends, else None."""
     if not isinstance(answer, dict):
         return None
     status = answer.get("status")
-    if status == "ok" and set(answer) == {"status", "summary"} and isinstance(answer["summary"], str):
+    if status == "exit" and set(answer) == {"status", "code"} and type(answer["code"]) is int and \
+            0 <= answer["code"] <= 255:
         return answer
-    if status == "error" and set(answer) == {"status", "diagnostics"} and isinstance(answer["diagnostics"], list):
-        for d in answer["diagnostics"]:
-            if not isinstance(d, dict) or set(d) != set(_DIAGNOSTIC_FIELDS) or \
-                    not all(type(d[k]) is t for k, t in _DIAGNOSTIC_FIELDS.items()) or \
-                    d["severity"] not in ("error", "warning", "note"):
-                return None
-        return answer if any(d["severity"] == "error" for d in answer["diagnostics"]) else None
     if status in ("crash", "internal") and set(answer) <= {"status", "message", "where"} and \
             isinstance(answer.get("message"), str):
         where = answer.get("where")
@@ -130,9 +141,20 @@ def valid_answer(answer) -> dict | None:
     return None
 
 
-def request_compile(request: dict) -> dict | None:
-    """Send a compile request to a running server; None when there is none, or when it is not this
-    user's, or answers nothing usable in time (then the caller compiles locally)."""
+def parse_answer(data: bytes) -> dict | None:
+    """What a client read after `ACCEPTED`, as an answer; None when it is not one (or nothing)."""
+    try:
+        return valid_answer(json.loads(data)) if data else None
+    except (ValueError, UnicodeDecodeError):
+        return None
+
+
+def request(argv: list[str]) -> dict | None:
+    """Hand `prism compile ARGV` to a running server, with this process's stdin/stdout/stderr.
+
+    None when no server took it (none runs, not this user's, the request refused): nothing was done,
+    compile locally. Else the server's answer (`valid_answer`), or {"status": "lost"} when it took the
+    request but answered nothing usable in time (it may have written to stdout/stderr already)."""
     path = socket_path()
     if not _dir_is_safe(path.parent):
         return None
@@ -140,22 +162,38 @@ def request_compile(request: dict) -> dict | None:
     s.settimeout(2.0)
     try:
         s.connect(str(path))
-    except OSError:
+        if _peer_uid(s) != os.getuid():
+            return None
+        data = json.dumps({"argv": argv, "cwd": os.getcwd(), "umask": current_umask(),
+                           "env": dict(os.environ)}).encode("utf-8", "surrogateescape")
+        sent = socket.send_fds(s, [data], [0, 1, 2])
+        s.sendall(data[sent:])
+        s.shutdown(socket.SHUT_WR)
+        s.settimeout(REQUEST_SECONDS + 10)
+        if s.recv(1) != ACCEPTED:
+            return None
+    except (OSError, ValueError):
         s.close()
         return None
     try:
-        if _peer_uid(s) != os.getuid():
-            return None
-        s.sendall(json.dumps(request).encode())
-        s.shutdown(socket.SHUT_WR)
-        s.settimeout(REQUEST_SECONDS + 10)
-        data = _recv_all(s, 64 << 20)
-        answer = json.loads(data) if data else None
-    except (OSError, ValueError, UnicodeDecodeError):
-        return None
+        answer = parse_answer(_recv_all(s, 1 << 20))
+    except OSError:
+        answer = None
     finally:
         s.close()
-    return valid_answer(answer)
+    return answer or {"status": "lost"}
+
+
+def announce(sources: list[str]) -> None:
+    """In a request's fork: tell the server which sources it compiles (named in a crash report)."""
+    if _serving is not None:
+        what = ", ".join(sources).replace("\n", " ").encode("utf-8", "replace")[:400]
+        os.write(_serving, b"S" + what + b"\n")
+
+
+def serving() -> bool:
+    """True in a request's fork: the fork is the compile's isolation (the server reports its crash)."""
+    return _serving is not None
 
 
 def spawn() -> None:
@@ -184,6 +222,36 @@ def _ensure_user_dir() -> bool:
     return _dir_is_safe(d)
 
 
+def record_path() -> Path:
+    """The address record the native client reads: keyed on the package root and the interpreter as
+    `./prism` gives them to it ($PRISM_ROOT: the resolved directory holding toolchain/; $PRISM_PY: the
+    exact sys.executable — not resolved: a venv's interpreter is a symlink, with other site-packages)."""
+    key = hashlib.sha256(f"{PACKAGE.parent}\n{sys.executable}".encode("utf-8", "surrogateescape")).hexdigest()
+    return _user_dir() / f"native-{key[:20]}.json"
+
+
+def _write_record(record: Path, sock: Path, stats: list) -> None:
+    """Atomically (a temporary name, then rename), readable by this user only."""
+    doc = {"socket": str(sock), "pid": os.getpid(), "request_seconds": REQUEST_SECONDS,
+           "env": {k: os.environ.get(k) for k in RECORD_ENV}, "stats": stats}
+    tmp = record.with_name(f"{record.name}.{os.getpid()}.tmp")
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_CLOEXEC, 0o600)
+    with os.fdopen(fd, "w", encoding="utf-8") as f:
+        json.dump(doc, f)
+    os.replace(tmp, record)
+
+
+def _remove_record(record: Path) -> None:
+    """Remove the record if it is still this server's (a newer server may have replaced it)."""
+    try:
+        with open(record, encoding="utf-8") as f:
+            doc = json.load(f)
+        if isinstance(doc, dict) and doc.get("pid") == os.getpid():
+            record.unlink()
+    except (OSError, ValueError):
+        pass
+
+
 # ---- server ---------------------------------------------------------------------------------------
 
 _WARM_SOURCE = """@vs vs
@@ -206,8 +274,9 @@ void main() { frag = texture(sampler2D(tex, smp), uv); }
 
 def _warm() -> None:
     """Load everything a compile touches and build every glslang table a compile needs: the tables
-    one by one, then one whole compile of a small program to every default target (what a request's
-    fork would otherwise import and set up again each time: descriptors, the MSL check, writing)."""
+    one by one, then one whole compile of a small program to every default target through the CLI
+    (what a request's fork would otherwise import and set up again each time: the CLI and its parser,
+    descriptors, the MSL check, writing)."""
     from . import compiler, pipeline  # noqa: F401
     from . import targets as targets_mod
     from ._native_loader import warm_glslang
@@ -229,39 +298,83 @@ def _warm() -> None:
             compile_to_dir([str(src)], str(Path(tmp) / "out"), CompileOptions())
         except Exception:  # noqa: BLE001 - only a warm-up: a request reports its own failures
             pass
+    # what each fork's `cli.main(["compile", ...])` imports and builds before it compiles
+    from . import cli
+    from .build import compile_cache  # noqa: F401
+    from .commands import compile as compile_command  # noqa: F401
+
+    global _parser
+    _parser = cli.build_parser("compile")
+    _parser.parse_args(["compile", str(src), "-q"])
+    import ctypes, resource  # noqa: E401,F401 - what `harden_worker` imports in each fork
 
 
-def _handle(request: dict) -> dict:
-    """Compile one request (in the forked child)."""
-    from .build_one import compile_to_dir, compile_to_file
-    from .options import CompileOptions
-    from .errors import PrismError
-
-    if not isinstance(request, dict) or not isinstance(request.get("sources"), list) or \
-            not all(isinstance(s, str) for s in request["sources"]) or not isinstance(request.get("out"), str) or \
-            not isinstance(request.get("cwd"), str) or not isinstance(request.get("options"), dict):
-        return {"status": "internal", "message": "malformed compile request"}
-    if isinstance(request.get("umask"), int):
-        os.umask(request["umask"] & 0o777)
-    os.chdir(request["cwd"])
+def _recv_request(conn: socket.socket) -> tuple[object, list[int]]:
+    """(the decoded request, the fds that came with it); the fds are the caller's to close."""
+    data, fds, flags, _ = socket.recv_fds(conn, 65536, 3)
+    if flags & getattr(socket, "MSG_CTRUNC", 0):
+        for fd in fds:
+            os.close(fd)
+        raise OSError("truncated ancillary data")
     try:
-        cache = request.get("cache")  # the client's result cache: (directory, input key)
-        ok = isinstance(cache, list) and len(cache) == 2 and all(isinstance(c, str) for c in cache) \
-            and os.path.isabs(cache[0]) and cache[1].isalnum()
-        if request.get("single_file"):
-            summary = compile_to_file(request["sources"], request["out"], CompileOptions(**request["options"]),
-                                      depfile=request.get("depfile"))
-        else:
-            summary = compile_to_dir(request["sources"], request["out"], CompileOptions(**request["options"]),
-                                     depfile=request.get("depfile"), codegen=request.get("codegen"),
-                                     cache=tuple(cache) if ok else None)
-        return {"status": "ok", "summary": summary}
-    except PrismError as exc:
-        return {"status": "error", "diagnostics": [d.as_dict() for d in exc.diagnostics]}
+        rest = _recv_all(conn, _MAX_REQUEST) if data else b""
+        return json.loads(data + rest), fds
+    except BaseException:
+        for fd in fds:
+            os.close(fd)
+        raise
+
+
+def _well_formed(request) -> bool:
+    return isinstance(request, dict) and set(request) == {"argv", "cwd", "umask", "env"} and \
+        isinstance(request["argv"], list) and all(isinstance(a, str) for a in request["argv"]) and \
+        isinstance(request["cwd"], str) and type(request["umask"]) is int and \
+        isinstance(request["env"], dict) and all(isinstance(k, str) and isinstance(v, str) and k and "=" not in k
+                                                 for k, v in request["env"].items())
+
+
+def _adopt(fds: list[int], request: dict) -> None:
+    """Become the client: its fds as 0/1/2 (and sys.std*), its environment, directory and umask."""
+    for target, fd in enumerate(fds):
+        if fd != target:
+            os.dup2(fd, target)
+            os.close(fd)
+    for name, fd in (("stdin", 0), ("stdout", 1), ("stderr", 2)):
+        old = getattr(sys, name)
+        setattr(sys, name, open(fd, "r" if fd == 0 else "w", encoding=old.encoding, errors=old.errors,
+                                closefd=False, buffering=1 if fd == 2 or os.isatty(fd) else -1))
+    os.environ.clear()
+    os.environ.update(request["env"])
+    os.environ[OFF_ENV] = "1"  # the fork compiles; it never starts (or asks) a server
+    tempfile.tempdir = None  # the client's TMPDIR
+    os.chdir(request["cwd"])
+    os.umask(request["umask"] & 0o777)
+
+
+def _run_cli(argv: list[str]) -> int:
+    from . import cli
+
+    if _parser is not None:  # the parser the server built (a fork's changes to it die with the fork)
+        build = cli.build_parser
+        cli.build_parser = lambda only=None: _parser if only == "compile" else build(only)
+    try:
+        code = cli.main(["compile", *argv])
+    except SystemExit as exc:  # argparse: usage errors (2), --help (0)
+        code = exc.code if isinstance(exc.code, int) or exc.code is None else 1
+        if not isinstance(exc.code, (int, type(None))):
+            print(exc.code, file=sys.stderr)
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):
+            pass
+    return (code or 0) & 0xFF
 
 
 def _child(conn: socket.socket, done_w: int, crumb, server: int) -> None:
-    """The forked child of one request: read it, compile, answer, and exit — whatever happens."""
+    """The forked child of one request: take it, run the CLI on the client's fds, answer, and exit —
+    whatever happens."""
+    global _serving
     code = 0
     try:
         from . import _native_loader
@@ -270,15 +383,25 @@ def _child(conn: socket.socket, done_w: int, crumb, server: int) -> None:
         harden_worker(server)
         _native_loader.breadcrumb = crumb.enter
         conn.settimeout(READ_SECONDS)
-        request = json.loads(_recv_all(conn, _MAX_REQUEST))
-        sources = request.get("sources") if isinstance(request, dict) else None
-        what = ", ".join(sources) if isinstance(sources, list) and all(isinstance(s, str) for s in sources) \
-            else "the request"
-        os.write(done_w, b"S" + what.replace("\n", " ").encode("utf-8", "replace")[:400] + b"\n")
+        req, fds = _recv_request(conn)
+        if not _well_formed(req) or len(fds) != 3:
+            for fd in fds:
+                os.close(fd)
+            conn.sendall(json.dumps({"status": "internal", "message": "malformed compile request"}).encode())
+            os.write(done_w, b"D\n")
+            return
         try:
-            out = _handle(request)
-        except Exception as exc:  # noqa: BLE001
-            out = {"status": "internal", "message": f"internal error while compiling {what}: "
+            conn.sendall(ACCEPTED)
+        except BaseException:
+            for fd in fds:
+                os.close(fd)
+            raise
+        _serving = done_w
+        _adopt(fds, req)
+        try:
+            out = {"status": "exit", "code": _run_cli(req["argv"])}
+        except Exception as exc:  # noqa: BLE001 - outside the CLI's own handling: a bug in Prism
+            out = {"status": "internal", "message": f"internal error in the compile server: "
                                                     f"{type(exc).__name__}: {str(exc)[:200]}"}
         conn.settimeout(REQUEST_SECONDS)
         conn.sendall(json.dumps(out).encode())
@@ -317,15 +440,18 @@ def _finish(a: _Active, crumb, message: str | None, where) -> None:
 
 def serve() -> None:
     """Bind the socket (unless a server already answers there) and serve until idle."""
+    import gc
     import multiprocessing as mp
     import select
 
+    from .identity import identity_stats
     from .pool import LIBRARY_SECONDS, Crumb, crash_report, timeout_report
 
     import fcntl
 
     if not _ensure_user_dir():
         return
+    stats = identity_stats("cli")  # before the content is hashed: a file changed in between never matches
     path = socket_path()
     lock = os.open(path.with_suffix(".lock"), os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o600)
     try:
@@ -350,6 +476,10 @@ def serve() -> None:
     os.replace(tmp, path)  # atomic: a racing server's socket is replaced, never half-bound
     mine = path.stat().st_ino
     srv.listen(16)
+    record = record_path()
+    _write_record(record, path, stats)
+    gc.collect()
+    gc.freeze()  # the warm heap stays shared with the forks: no collection in them touches (copies) it
     idle = float(os.environ.get(IDLE_ENV, "900"))
     me = os.getpid()
     active: dict[int, _Active] = {}  # by done_r
@@ -429,6 +559,7 @@ def serve() -> None:
     finally:
         if os.getpid() == me:
             srv.close()
+            _remove_record(record)
             try:
                 if path.stat().st_ino == mine:  # not a newer server's socket
                     path.unlink()
@@ -436,5 +567,7 @@ def serve() -> None:
                 pass
 
 
-if __name__ == "__main__":
-    serve()
+if __name__ == "__main__":  # `python -m toolchain.daemon`: serve from the module itself, not from a copy
+    from toolchain import daemon  # named __main__ (its fork's `serving()` is the module's)
+
+    daemon.serve()

@@ -200,6 +200,7 @@ class Reporter:
         self.color = errfmt != "json" and color_wanted(color, self.stream)
         self.collected: list[dict] = []
         self.summary_text: str | None = None
+        self.handed_off = False
 
     def add(self, diagnostics: Iterable[Diagnostic]) -> None:
         for d in diagnostics:
@@ -218,8 +219,13 @@ class Reporter:
         else:
             print(text, file=self.stream)
 
+    def hand_off(self) -> None:
+        """Another process reported this command on the same stream (the compile server's fork, on
+        this process's stderr): `close()` writes nothing."""
+        self.handed_off = True
+
     def close(self) -> None:
-        if self.errfmt == "json":
+        if self.errfmt == "json" and not self.handed_off:
             doc: dict = {"diagnostics": self.collected}
             if self.summary_text is not None:
                 doc["summary"] = self.summary_text

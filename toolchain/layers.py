@@ -21,10 +21,10 @@ LAYER = {
     "toolchain.back": "back",
     "toolchain.pipeline": "pipeline",
     "toolchain.compiler": "driver", "toolchain.bundle": "driver", "toolchain.build_one": "driver",
-    "toolchain.codegen": "driver", "toolchain.daemon": "driver", "toolchain.build": "driver",
+    "toolchain.codegen": "driver", "toolchain.build": "driver",
     "toolchain.render": "render",
     "toolchain.matrix": "reports", "toolchain.precision": "reports",
-    "toolchain.cli": "cli", "toolchain.commands": "cli",
+    "toolchain.cli": "cli", "toolchain.commands": "cli", "toolchain.daemon": "cli",
     "toolchain": "cli",  # the package's public API (toolchain.compile) sits on top
 }
 

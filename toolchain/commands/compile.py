@@ -210,9 +210,53 @@ def parse_spec(items: list[str]) -> dict[str, str]:
     return out
 
 
+ANSWER_ENV = "PRISM_COMPILE_SERVER_ANSWER"  # set by the native client: report this server answer, compile nothing
+
+
+def server_failure(answer: dict, sources: list[str]):
+    """The error a client reports for a server's answer that is not an exit status: a crash or time-out
+    of the request's fork (located when the server knows where: exit 1), an exception outside the CLI
+    in the fork, or a request the server took and never answered (a bug in Prism: exit 2)."""
+    from ..errors import Diagnostic, InternalError, PrismError
+
+    first = "<stdin>" if sources[:1] == ["-"] else (sources[0] if sources else "")
+    if answer["status"] == "internal":
+        return InternalError(Diagnostic(first, 0, 0, answer["message"]))
+    if answer["status"] == "lost":
+        return InternalError(Diagnostic(first, 0, 0, "internal error: the warm compile server took this compile "
+                                                     "and stopped before answering (PRISM_NO_DAEMON=1 compiles "
+                                                     "without it)"))
+    file, line, col = answer.get("where") or (first, 0, 0)
+    return PrismError(Diagnostic(file, line, col, answer["message"]))
+
+
+def _via_server(args: argparse.Namespace) -> int | None:
+    """This compile answered by the warm compile server (its fork runs this same command line on this
+    process's stdin/stdout/stderr): the exit status, or None when no server took it."""
+    from .. import daemon
+
+    argv = getattr(args, "argv", None)
+    if not argv or argv[0] != "compile":
+        return None
+    answer = daemon.request(argv[1:])
+    if answer is None:
+        return None
+    if answer["status"] == "exit":
+        args.reporter.hand_off()  # the fork reported to the same stderr (json: its own document)
+        return answer["code"]
+    raise server_failure(answer, args.sources)
+
+
 def run(args: argparse.Namespace) -> int:
     import os
 
+    from .. import daemon
+
+    reported = os.environ.pop(ANSWER_ENV, None)
+    if reported is not None:  # the native client's server took this compile and did not end it well
+        raise server_failure(daemon.parse_answer(reported.encode("utf-8", "surrogateescape"))
+                             or {"status": "lost"}, args.sources)
+    use_daemon, asked = daemon.enabled() and not args.no_daemon, False
     targets, vulkan_version, spirv_version = resolve_target_env(args)
     options = dict(targets=targets, optimize=args.optimize,
                    defines=parse_defines(args.defines), include_dirs=args.include_dirs,
@@ -229,6 +273,11 @@ def run(args: argparse.Namespace) -> int:
     if "-" in sources:
         if len(sources) > 1:
             raise _bad("'-' (standard input) must be the only source")
+        if use_daemon:  # before this process reads standard input: the server's fork reads it
+            code = _via_server(args)
+            if code is not None:
+                return code
+            asked = True
         from ..front.reading import STDIN
 
         options["stdin"], sources = read_stdin(), [STDIN]
@@ -256,39 +305,26 @@ def run(args: argparse.Namespace) -> int:
             if not args.quiet:
                 args.reporter.summary(summary)
             return 0
-    from .. import daemon
+    if use_daemon and not asked:
+        code = _via_server(args)
+        if code is not None:
+            return code
+    # no warm server: compile here (isolated in a worker; in a server's fork, the fork is the isolation)
+    from ..cli import ensure_site
 
-    use_daemon = daemon.enabled() and not args.no_daemon
-    answer = daemon.request_compile({"sources": sources, "out": out, "options": options, "depfile": depfile,
-                                     "codegen": codegen, "single_file": bool(single), "cwd": os.getcwd(),
-                                     "umask": daemon.current_umask(), "cache": cached}) if use_daemon else None
-    if answer is None:  # no warm server: compile here (isolated), then leave one for the next call
-        from ..cli import ensure_site
+    ensure_site()  # an emitter may be a module installed outside Prism
+    from ..build_one import compile_to_dir, compile_to_file
+    from ..options import CompileOptions
 
-        ensure_site()  # an emitter may be a module installed outside Prism
-        from ..build_one import compile_to_dir, compile_to_file
-        from ..options import CompileOptions
-
-        if single:
-            summary = compile_to_file(sources, out, CompileOptions(**options), depfile=depfile, isolate=True)
-        else:
-            summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=depfile, isolate=True,
-                                     codegen=codegen, cache=cached)
-        if use_daemon:
-            daemon.spawn()
-    elif answer["status"] == "ok":
-        summary = answer["summary"]
+    daemon.announce(sources)
+    isolate = not daemon.serving()
+    if single:
+        summary = compile_to_file(sources, out, CompileOptions(**options), depfile=depfile, isolate=isolate)
     else:
-        from ..errors import Diagnostic, PrismError
-
-        if answer["status"] == "error":
-            raise PrismError([Diagnostic(**d) for d in answer["diagnostics"]])
-        if answer["status"] == "internal":  # a Python exception in the server: a bug in Prism (exit 2)
-            from ..errors import InternalError
-
-            raise InternalError(Diagnostic(sources[0], 0, 0, answer["message"]))
-        file, line, col = answer.get("where") or (sources[0], 0, 0)
-        raise PrismError(Diagnostic(file, line, col, answer["message"]))
+        summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=depfile, isolate=isolate,
+                                 codegen=codegen, cache=cached)
+    if use_daemon:
+        daemon.spawn()  # leave one for the next call
     if not args.quiet:
         args.reporter.summary(summary)
     return 0

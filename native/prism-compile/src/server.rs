@@ -1,8 +1,218 @@
-//! A compile handed to the warm compile server (not yet built: never answers).
+//! A compile handed to the warm compile server (`toolchain/daemon.py`), without Python.
+//!
+//! The server writes an address record `native-KEY.json` into its per-user directory
+//! (`$XDG_RUNTIME_DIR/prism-UID`, else the temporary directory's): KEY is the first 20 hex digits of
+//! sha256("ROOT\nPYTHON") (`daemon.record_path`), the record names the socket, the server's time budget,
+//! the environment variables it read at start and the stats of every file it runs. This client uses it
+//! only while those stats all match (`install::stats_match`), the directory is this user's own and
+//! closed to others, the variables are the same here, and the peer on the socket is this user.
+//!
+//! It then sends the server its stdin, stdout and stderr (SCM_RIGHTS) and the request
+//! `{"argv", "cwd", "umask", "env"}`; the server's fork answers one byte (`ACCEPTED`) when it took
+//! them, runs `prism compile ARGV` on them and answers `{"status": "exit", "code": N}`.
+//! Anything unexpected before `ACCEPTED` → None: nothing was written, the Python CLI runs instead.
+//! After it, the fork may have written already, so there is no second compile: an exit status is this
+//! process's; any other answer (a crash or time-out the server reports, or none) is reported by the
+//! Python CLI exactly as its own client reports it (`PRISM_COMPILE_SERVER_ANSWER`, compiling nothing).
 
-use std::ffi::OsString;
+use serde_json::{json, Map, Value};
+use sha2::{Digest, Sha256};
+use std::ffi::{OsStr, OsString};
+use std::io::{Read, Write};
+use std::os::unix::ffi::OsStrExt;
+use std::os::unix::fs::MetadataExt;
+use std::os::unix::io::AsRawFd;
+use std::os::unix::net::UnixStream;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+/// `daemon.ACCEPTED`: the fork's first byte once it holds this process's fds.
+const ACCEPTED: u8 = b'A';
+/// `commands.compile.ANSWER_ENV`: the answer the Python CLI reports (compiling nothing).
+const ANSWER_ENV: &str = "PRISM_COMPILE_SERVER_ANSWER";
+/// `daemon.RECORD_ENV`'s margin: the client waits the server's budget plus this.
+const MARGIN_SECONDS: f64 = 10.0;
+const MAX_RECORD: u64 = 16 << 20;
+const MAX_ANSWER: u64 = 1 << 20;
 
 /// The compile's exit status when a warm server answered it, else None (nothing done).
-pub fn answer(_inst: &crate::install::Install, _args: &[OsString]) -> Option<i32> {
-    None
+pub fn answer(inst: &crate::install::Install, args: &[OsString]) -> Option<i32> {
+    if !enabled(args) {
+        return None;
+    }
+    let explain = std::env::var_os("PRISM_COMPILE_EXPLAIN").is_some_and(|v| v == "1");
+    let (mut sock, budget, where_) = connect(inst)?;
+    let request = request_bytes(args)?;
+    send_with_fds(&sock, &request).ok()?;
+    sock.shutdown(std::net::Shutdown::Write).ok()?;
+    sock.set_read_timeout(Some(Duration::from_secs_f64(budget + MARGIN_SECONDS))).ok()?;
+    let mut first = [0u8; 1];
+    match sock.read(&mut first) {
+        Ok(1) if first[0] == ACCEPTED => {}
+        _ => return None, // refused, malformed, or no answer: nothing was done with our fds
+    }
+    if explain {
+        eprintln!("prism-compile: server ({})", where_.display());
+    }
+    // From here on the fork may have written to our stdout/stderr: no fallback compile.
+    let mut rest = Vec::new();
+    let got = (&mut sock).take(MAX_ANSWER).read_to_end(&mut rest);
+    if got.is_ok() {
+        if let Some(code) = exit_code(&rest) {
+            return Some(code);
+        }
+    } else {
+        rest.clear(); // timed out or broken: no answer
+    }
+    std::env::set_var(ANSWER_ENV, OsStr::from_bytes(&rest));
+    crate::python::exec(args)
+}
+
+/// The server path is off with `PRISM_NO_DAEMON` (anything but unset, "" or "0") or `--no-daemon`.
+fn enabled(args: &[OsString]) -> bool {
+    let env_on = std::env::var_os("PRISM_NO_DAEMON").map_or(true, |v| v.is_empty() || v == "0");
+    env_on && !args.iter().any(|a| a == "--no-daemon")
+}
+
+/// `daemon._runtime_root`: `$XDG_RUNTIME_DIR`, else Python's `tempfile.gettempdir()`.
+fn runtime_root() -> Option<PathBuf> {
+    if let Some(x) = std::env::var_os("XDG_RUNTIME_DIR").filter(|x| !x.is_empty()) {
+        return Some(PathBuf::from(x));
+    }
+    // tempfile's candidates: $TMPDIR, $TEMP, $TMP, then /tmp, /var/tmp, /usr/tmp (the first usable one)
+    let cwd = std::env::current_dir().ok()?;
+    let mut candidates: Vec<PathBuf> = ["TMPDIR", "TEMP", "TMP"]
+        .iter()
+        .filter_map(|k| std::env::var_os(k).filter(|v| !v.is_empty()).map(|v| cwd.join(v)))
+        .collect();
+    candidates.extend(["/tmp", "/var/tmp", "/usr/tmp"].iter().map(PathBuf::from));
+    candidates.into_iter().find(|d| writable_dir(d))
+}
+
+fn writable_dir(d: &Path) -> bool {
+    let Ok(c) = std::ffi::CString::new(d.as_os_str().as_bytes()) else { return false };
+    d.is_dir() && unsafe { libc::access(c.as_ptr(), libc::W_OK | libc::X_OK) } == 0
+}
+
+fn uid() -> u32 {
+    unsafe { libc::getuid() }
+}
+
+/// `daemon._dir_is_safe`: a real directory (not a link) of this user, closed to everyone else.
+fn dir_is_safe(d: &Path) -> bool {
+    match std::fs::symlink_metadata(d) {
+        Ok(md) => md.is_dir() && md.uid() == uid() && md.mode() & 0o077 == 0,
+        Err(_) => false,
+    }
+}
+
+/// `daemon.record_path`: sha256 of the resolved package root and the interpreter exactly as given.
+fn record_path(inst: &crate::install::Install) -> Option<PathBuf> {
+    let root = inst.root.canonicalize().ok()?;
+    let mut h = Sha256::new();
+    h.update(root.as_os_str().as_bytes());
+    h.update(b"\n");
+    h.update(inst.python.as_bytes());
+    let key: String = h.finalize().iter().map(|b| format!("{b:02x}")).collect();
+    Some(runtime_root()?.join(format!("prism-{}", uid())).join(format!("native-{}.json", &key[..20])))
+}
+
+/// The server's socket, its time budget per request and the socket's path — when its record holds.
+fn connect(inst: &crate::install::Install) -> Option<(UnixStream, f64, PathBuf)> {
+    let record = record_path(inst)?;
+    if !dir_is_safe(record.parent()?) {
+        return None;
+    }
+    let mut text = Vec::new();
+    std::fs::File::open(&record).ok()?.take(MAX_RECORD).read_to_end(&mut text).ok()?;
+    let doc: Value = serde_json::from_slice(&text).ok()?;
+    let sock_path = PathBuf::from(doc.get("socket")?.as_str()?);
+    let budget = doc.get("request_seconds")?.as_f64().filter(|b| b.is_finite() && *b > 0.0)?;
+    for (name, value) in doc.get("env")?.as_object()? {
+        let here = std::env::var_os(name);
+        let same = match value {
+            Value::Null => here.is_none(),
+            Value::String(s) => here.as_deref() == Some(OsStr::new(s)),
+            _ => false,
+        };
+        if !same {
+            return None;
+        }
+    }
+    if !crate::install::stats_match(doc.get("stats")?) || !dir_is_safe(sock_path.parent()?) {
+        return None;
+    }
+    let sock = UnixStream::connect(&sock_path).ok()?;
+    sock.set_write_timeout(Some(Duration::from_secs(2))).ok()?;
+    (peer_uid(&sock)? == uid()).then_some((sock, budget, sock_path))
+}
+
+fn peer_uid(sock: &UnixStream) -> Option<u32> {
+    let mut cred = libc::ucred { pid: 0, uid: u32::MAX, gid: u32::MAX };
+    let mut len = std::mem::size_of::<libc::ucred>() as libc::socklen_t;
+    let rc = unsafe {
+        libc::getsockopt(
+            sock.as_raw_fd(),
+            libc::SOL_SOCKET,
+            libc::SO_PEERCRED,
+            &mut cred as *mut libc::ucred as *mut libc::c_void,
+            &mut len,
+        )
+    };
+    (rc == 0 && len as usize == std::mem::size_of::<libc::ucred>()).then_some(cred.uid)
+}
+
+/// `{"argv", "cwd", "umask", "env"}`; None when an argument, the directory or the environment is not
+/// text (the Python CLI then decides what that means).
+fn request_bytes(args: &[OsString]) -> Option<Vec<u8>> {
+    let text = |s: &OsStr| s.to_str().map(|t| Value::String(t.to_owned()));
+    let argv: Vec<Value> = args.iter().map(|a| text(a)).collect::<Option<_>>()?;
+    let cwd = text(std::env::current_dir().ok()?.as_os_str())?;
+    let mut env = Map::new();
+    for (k, v) in std::env::vars_os() {
+        env.insert(k.into_string().ok()?, text(&v)?);
+    }
+    let umask = unsafe {
+        let m = libc::umask(0o022);
+        libc::umask(m);
+        m
+    };
+    serde_json::to_vec(&json!({"argv": argv, "cwd": cwd, "umask": umask, "env": env})).ok()
+}
+
+/// Write `data` with this process's fds 0, 1 and 2 attached to its first bytes.
+fn send_with_fds(sock: &UnixStream, data: &[u8]) -> std::io::Result<()> {
+    let fds: [libc::c_int; 3] = [0, 1, 2];
+    let fd_bytes = std::mem::size_of_val(&fds) as u32;
+    let space = unsafe { libc::CMSG_SPACE(fd_bytes) } as usize;
+    let mut control = vec![0u8; space];
+    let mut iov = libc::iovec { iov_base: data.as_ptr() as *mut libc::c_void, iov_len: data.len() };
+    let mut msg: libc::msghdr = unsafe { std::mem::zeroed() };
+    msg.msg_iov = &mut iov;
+    msg.msg_iovlen = 1;
+    msg.msg_control = control.as_mut_ptr() as *mut libc::c_void;
+    msg.msg_controllen = space as _;
+    let sent = unsafe {
+        let cmsg = libc::CMSG_FIRSTHDR(&msg);
+        (*cmsg).cmsg_level = libc::SOL_SOCKET;
+        (*cmsg).cmsg_type = libc::SCM_RIGHTS;
+        (*cmsg).cmsg_len = libc::CMSG_LEN(fd_bytes) as _;
+        std::ptr::copy_nonoverlapping(fds.as_ptr() as *const u8, libc::CMSG_DATA(cmsg), fd_bytes as usize);
+        libc::sendmsg(sock.as_raw_fd(), &msg, libc::MSG_NOSIGNAL)
+    };
+    if sent < 0 {
+        return Err(std::io::Error::last_os_error());
+    }
+    (&*sock).write_all(&data[sent as usize..])
+}
+
+/// The exit status in `{"status": "exit", "code": N}` (exactly that shape, 0..=255), else None.
+fn exit_code(data: &[u8]) -> Option<i32> {
+    let doc: Value = serde_json::from_slice(data).ok()?;
+    let obj = doc.as_object()?;
+    if obj.len() != 2 || obj.get("status")?.as_str()? != "exit" {
+        return None;
+    }
+    let code = obj.get("code")?.as_u64().filter(|c| *c <= 255)?;
+    Some(code as i32)
 }
