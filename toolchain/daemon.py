@@ -377,10 +377,13 @@ def _child(conn: socket.socket, done_w: int, crumb, server: int) -> None:
     global _serving
     code = 0
     try:
+        import faulthandler
+
         from . import _native_loader
         from .pool import harden_worker
 
         harden_worker(server)
+        faulthandler.disable()  # a crash is reported by the server (naming the library), not as a dump
         _native_loader.breadcrumb = crumb.enter
         conn.settimeout(READ_SECONDS)
         req, fds = _recv_request(conn)
@@ -443,6 +446,7 @@ def serve() -> None:
     import gc
     import multiprocessing as mp
     import select
+    import signal
 
     from .identity import identity_stats
     from .pool import LIBRARY_SECONDS, Crumb, crash_report, timeout_report
@@ -478,6 +482,7 @@ def serve() -> None:
     srv.listen(16)
     record = record_path()
     _write_record(record, path, stats)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))  # `kill`: still remove the socket and the record
     gc.collect()
     gc.freeze()  # the warm heap stays shared with the forks: no collection in them touches (copies) it
     idle = float(os.environ.get(IDLE_ENV, "900"))
@@ -513,6 +518,7 @@ def serve() -> None:
                     done_r, done_w = os.pipe()
                     pid = os.fork()
                     if pid == 0:
+                        signal.signal(signal.SIGTERM, signal.SIG_DFL)
                         srv.close()
                         os.close(lock)
                         os.close(done_r)
