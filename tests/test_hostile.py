@@ -368,6 +368,13 @@ def test_10_clean_and_stale_removal_touch_only_marked_directories(tmp_path):
 
 # ---- 11. workers die with their parent ----------------------------------------------------------
 
+def _cwd(pid: int) -> str | None:
+    try:
+        return os.readlink(f"/proc/{pid}/cwd")
+    except OSError:
+        return None
+
+
 def _children(pid: int) -> set[int]:
     out: set[int] = set()
     try:
@@ -533,9 +540,10 @@ def test_12_server_is_concurrent_applies_the_umask_and_its_forks_exit(runtime, t
         assert _modes(tmp_path / "out") == {("d", 0o750), ("f", 0o640)}
         hung.close()
         deadline = time.monotonic() + 30
-        while _children(proc.pid) and time.monotonic() < deadline:
+        while len(_children(proc.pid)) > 1 and time.monotonic() < deadline:
             time.sleep(0.05)
-        assert not _children(proc.pid), "a request's fork outlived its request"
+        # only the spare is left: the next request's fork, made ahead of it
+        assert len(_children(proc.pid)) == 1, "a request's fork outlived its request"
         assert proc.poll() is None
         again = daemon.request(["s.glsl", "-o", "out2", "--targets", "spirv", "-q"])
         assert again == {"status": "exit", "code": 0}  # the server still serves, and only it
@@ -544,7 +552,7 @@ def test_12_server_is_concurrent_applies_the_umask_and_its_forks_exit(runtime, t
         proc.wait(timeout=10)
 
 
-def test_12_a_slow_request_does_not_hold_back_another_answer(runtime, tmp_path):
+def test_12_a_slow_request_does_not_hold_back_another_answer(runtime, tmp_path, monkeypatch):
     from toolchain import daemon
 
     proc = _serve_in_background(runtime)
@@ -560,14 +568,15 @@ def test_12_a_slow_request_does_not_hold_back_another_answer(runtime, tmp_path):
         (tmp_path / "many.glsl").write_text(SIMPLE + "".join(f"@program p{i} vs fs\n" for i in range(60)))
         fast = threading.Thread(target=ask, args=("fast", "many.glsl"))  # a second or so
         slow = threading.Thread(target=ask, args=("slow", "slow.glsl"))
+        monkeypatch.chdir(tmp_path)  # a request's fork moves here when it takes its request (the server does not)
         fast.start()
         deadline = time.monotonic() + 30
-        while not _children(proc.pid) and time.monotonic() < deadline:
+        while not any(_cwd(c) == str(tmp_path) for c in _children(proc.pid)) and time.monotonic() < deadline:
             time.sleep(0.01)
         slow.start()  # forked while the fast one is compiling: it must not keep the fast one's socket
         fast.join(timeout=120)
         assert answers.get("fast") == {"status": "exit", "code": 0}, answers
-        assert _children(proc.pid) and "slow" not in answers, "the fast answer waited for the slow request"
+        assert "slow" not in answers, "the fast answer waited for the slow request"
         slow.join(timeout=120)
         assert answers["slow"]["status"] == "crash" and "glslang exceeded" in answers["slow"]["message"]
     finally:

@@ -121,6 +121,25 @@ def _recv_all(sock: socket.socket, limit: int | None = None) -> bytes:
         chunks.append(b)
 
 
+def _line(answer: dict) -> bytes:
+    """An answer on the wire: one line of JSON (the client reads up to its newline, not to the
+    connection's end, which waits for the fork to exit and the server to close its side)."""
+    return json.dumps(answer).encode() + b"\n"
+
+
+def _recv_line(sock: socket.socket, limit: int) -> bytes:
+    """Up to the first newline (without it), or to the end; OSError past `limit` bytes."""
+    data = b""
+    while b"\n" not in data:
+        b = sock.recv(65536)
+        if not b:
+            return data
+        data += b
+        if len(data) > limit:
+            raise OSError("message too large")
+    return data.split(b"\n", 1)[0]
+
+
 # ---- client ---------------------------------------------------------------------------------------
 
 def valid_answer(answer) -> dict | None:
@@ -176,7 +195,7 @@ def request(argv: list[str]) -> dict | None:
         s.close()
         return None
     try:
-        answer = parse_answer(_recv_all(s, 1 << 20))
+        answer = parse_answer(_recv_line(s, 1 << 20))
     except OSError:
         answer = None
     finally:
@@ -371,9 +390,10 @@ def _run_cli(argv: list[str]) -> int:
     return (code or 0) & 0xFF
 
 
-def _child(conn: socket.socket, done_w: int, crumb, server: int) -> None:
-    """The forked child of one request: take it, run the CLI on the client's fds, answer, and exit —
-    whatever happens."""
+def _child(chan: socket.socket, done_w: int, crumb, server: int) -> None:
+    """A forked child, made before its request comes (the fork is off the request's path): wait for the
+    connection the server passes over `chan`, take the request, run the CLI on the client's fds, answer,
+    and exit — whatever happens (also when the server goes without passing one)."""
     global _serving
     code = 0
     try:
@@ -385,12 +405,17 @@ def _child(conn: socket.socket, done_w: int, crumb, server: int) -> None:
         harden_worker(server)
         faulthandler.disable()  # a crash is reported by the server (naming the library), not as a dump
         _native_loader.breadcrumb = crumb.enter
+        _, passed, _, _ = socket.recv_fds(chan, 1, 1)
+        chan.close()
+        if not passed:  # the server is done with this spare
+            return
+        conn = socket.socket(fileno=passed[0])
         conn.settimeout(READ_SECONDS)
         req, fds = _recv_request(conn)
         if not _well_formed(req) or len(fds) != 3:
             for fd in fds:
                 os.close(fd)
-            conn.sendall(json.dumps({"status": "internal", "message": "malformed compile request"}).encode())
+            conn.sendall(_line({"status": "internal", "message": "malformed compile request"}))
             os.write(done_w, b"D\n")
             return
         try:
@@ -407,7 +432,7 @@ def _child(conn: socket.socket, done_w: int, crumb, server: int) -> None:
             out = {"status": "internal", "message": f"internal error in the compile server: "
                                                     f"{type(exc).__name__}: {str(exc)[:200]}"}
         conn.settimeout(REQUEST_SECONDS)
-        conn.sendall(json.dumps(out).encode())
+        conn.sendall(_line(out))
         os.write(done_w, b"D\n")
     except BaseException:  # noqa: BLE001 - the parent answers for a child that could not
         code = 1
@@ -416,8 +441,11 @@ def _child(conn: socket.socket, done_w: int, crumb, server: int) -> None:
 
 
 class _Active:
-    def __init__(self, pid: int, conn: socket.socket, done_r: int, slot: int):
-        self.pid, self.conn, self.done_r, self.slot = pid, conn, done_r, slot
+    """A forked child: the spare (waiting for a connection), then the request it serves."""
+
+    def __init__(self, pid: int, chan: socket.socket, done_r: int, slot: int):
+        self.pid, self.chan, self.done_r, self.slot = pid, chan, done_r, slot
+        self.conn: socket.socket | None = None
         self.started = time.monotonic()
         self.what = "the request"
         self.answered = False
@@ -426,17 +454,17 @@ class _Active:
 
 def _finish(a: _Active, crumb, message: str | None, where) -> None:
     """Close out a request: answer for the child when it could not (crash or time-out)."""
-    if message is not None and not a.answered:
+    if message is not None and not a.answered and a.conn is not None:
         try:
             a.conn.settimeout(1.0)
-            a.conn.sendall(json.dumps({"status": "crash", "message": message,
-                                       "where": list(where) if where else None}).encode())
+            a.conn.sendall(_line({"status": "crash", "message": message, "where": list(where) if where else None}))
         except OSError:
             pass
-    try:
-        a.conn.close()
-    except OSError:
-        pass
+    for sock in (a.conn, a.chan):
+        try:
+            sock.close()
+        except (OSError, AttributeError):
+            pass
     os.close(a.done_r)
     crumb.clear()
 
@@ -473,7 +501,7 @@ def serve() -> None:
         probe.close()
     _warm()
     ctx = mp.get_context("fork")
-    crumbs = [Crumb(ctx) for _ in range(MAX_ACTIVE)]
+    crumbs = [Crumb(ctx) for _ in range(MAX_ACTIVE + 1)]  # one more for the spare
     tmp = path.with_name(f"{path.name}.{os.getpid()}")
     srv = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     srv.bind(str(tmp))
@@ -481,15 +509,46 @@ def serve() -> None:
     mine = path.stat().st_ino
     srv.listen(16)
     record = record_path()
-    _write_record(record, path, stats)
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))  # `kill`: still remove the socket and the record
-    gc.collect()
-    gc.freeze()  # the warm heap stays shared with the forks: no collection in them touches (copies) it
     idle = float(os.environ.get(IDLE_ENV, "900"))
     me = os.getpid()
     active: dict[int, _Active] = {}  # by done_r
-    last = time.monotonic()
+    spare: _Active | None = None
+
+    def fork_spare() -> _Active:
+        slot = next(i for i in range(MAX_ACTIVE + 1) if i not in {a.slot for a in active.values()})
+        crumbs[slot].clear()
+        done_r, done_w = os.pipe()
+        chan, child_chan = socket.socketpair(socket.AF_UNIX, socket.SOCK_STREAM)
+        pid = os.fork()
+        if pid == 0:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+            srv.close()
+            os.close(lock)
+            os.close(done_r)
+            chan.close()
+            for other in active.values():  # else another client's EOF waits for this fork
+                for sock in (other.conn, other.chan):
+                    if sock is not None:
+                        sock.close()
+                os.close(other.done_r)
+            _child(child_chan, done_w, crumbs[slot], me)  # never returns
+        os.close(done_w)
+        child_chan.close()
+        return _Active(pid, chan, done_r, slot)
+
+    def reap(a: _Active) -> None:
+        _, status = os.waitpid(a.pid, 0)
+        code = -os.WTERMSIG(status) if os.WIFSIGNALED(status) else os.WEXITSTATUS(status)
+        msg, where = crash_report(crumbs[a.slot].read(), a.what, code)
+        _finish(a, crumbs[a.slot], msg, where)
+
     try:
+        _write_record(record, path, stats)
+        gc.collect()
+        gc.freeze()  # the warm heap stays shared with the forks: no collection in them touches (copies) it
+        spare = fork_spare()
+        last = time.monotonic()
         while True:
             now = time.monotonic()
             waits = [idle - (now - last)] if not active else []
@@ -499,11 +558,15 @@ def serve() -> None:
                 if c and c[4]:
                     waits.append(c[4] + LIBRARY_SECONDS - now)
             timeout = min([max(0.0, w) + 0.02 for w in waits] + ([0.5] if active else []))
-            rlist = list(active) + ([srv] if len(active) < MAX_ACTIVE else [])
+            rlist = list(active) + ([srv] if len(active) < MAX_ACTIVE else []) + ([spare.done_r] if spare else [])
             ready, _, _ = select.select(rlist, [], [], timeout)
             if not ready and not active and time.monotonic() - last >= idle:
                 return
             for r in ready:
+                if spare is not None and r == spare.done_r:  # the spare died: the next request forks anew
+                    reap(spare)
+                    spare = None
+                    continue
                 if r is srv:
                     try:
                         conn, _ = srv.accept()
@@ -513,21 +576,18 @@ def serve() -> None:
                     if _peer_uid(conn) != os.getuid():
                         conn.close()
                         continue
-                    slot = next(i for i in range(MAX_ACTIVE) if i not in {a.slot for a in active.values()})
-                    crumbs[slot].clear()
-                    done_r, done_w = os.pipe()
-                    pid = os.fork()
-                    if pid == 0:
-                        signal.signal(signal.SIGTERM, signal.SIG_DFL)
-                        srv.close()
-                        os.close(lock)
-                        os.close(done_r)
-                        for other in active.values():  # else another client's EOF waits for this fork
-                            other.conn.close()
-                            os.close(other.done_r)
-                        _child(conn, done_w, crumbs[slot], me)  # never returns
-                    os.close(done_w)
-                    active[done_r] = _Active(pid, conn, done_r, slot)
+                    a, spare = spare or fork_spare(), None
+                    try:
+                        socket.send_fds(a.chan, [b"c"], [conn.fileno()])
+                    except OSError:  # it died just now: it answers nothing, the client compiles locally
+                        conn.close()
+                        reap(a)
+                        spare = fork_spare()
+                        continue
+                    a.conn, a.started = conn, time.monotonic()
+                    active[a.done_r] = a
+                    continue
+                if r not in active:
                     continue
                 a = active[r]
                 chunk = os.read(r, 4096)
@@ -539,12 +599,11 @@ def serve() -> None:
                         a.answered = True
                 a.buf = a.buf.rsplit(b"\n", 1)[-1]
                 if not chunk:  # the child exited
-                    _, status = os.waitpid(a.pid, 0)
-                    code = -os.WTERMSIG(status) if os.WIFSIGNALED(status) else os.WEXITSTATUS(status)
-                    msg, where = crash_report(crumbs[a.slot].read(), a.what, code)
-                    _finish(a, crumbs[a.slot], msg, where)
+                    reap(a)
                     del active[r]
                     last = time.monotonic()
+                    if spare is None:  # the next request's fork, made now (forking the server while a
+                        spare = fork_spare()  # request runs beside it slowed that request down, measured)
             now = time.monotonic()
             for r, a in list(active.items()):
                 c = crumbs[a.slot].read()
@@ -564,6 +623,8 @@ def serve() -> None:
                     del active[r]
     finally:
         if os.getpid() == me:
+            if spare is not None:
+                spare.chan.close()  # it exits (it also dies with this process)
             srv.close()
             _remove_record(record)
             try:

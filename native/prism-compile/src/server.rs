@@ -55,17 +55,31 @@ pub fn answer(inst: &crate::install::Install, args: &[OsString]) -> Option<i32> 
         eprintln!("prism-compile: server ({})", where_.display());
     }
     // From here on the fork may have written to our stdout/stderr: no fallback compile.
-    let mut rest = Vec::new();
-    let got = (&mut sock).take(MAX_ANSWER).read_to_end(&mut rest);
-    if got.is_ok() {
-        if let Some(code) = exit_code(&rest) {
-            return Some(code);
-        }
-    } else {
-        rest.clear(); // timed out or broken: no answer
+    let line = answer_line(&mut sock).unwrap_or_default(); // timed out or broken: no answer
+    if let Some(code) = exit_code(&line) {
+        return Some(code);
     }
-    std::env::set_var(ANSWER_ENV, OsStr::from_bytes(&rest));
+    std::env::set_var(ANSWER_ENV, OsStr::from_bytes(&line));
     crate::python::exec(args)
+}
+
+/// The answer: one line of JSON (`daemon._line`), read up to its newline — not to the connection's end,
+/// which would wait for the fork to exit and the server to close its side.
+fn answer_line(sock: &mut UnixStream) -> std::io::Result<Vec<u8>> {
+    let mut data = Vec::new();
+    let mut buf = [0u8; 8192];
+    while !data.contains(&b'\n') {
+        let n = sock.read(&mut buf)?;
+        if n == 0 {
+            return Ok(data);
+        }
+        data.extend_from_slice(&buf[..n]);
+        if data.len() as u64 > MAX_ANSWER {
+            return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, "answer too large"));
+        }
+    }
+    data.truncate(data.iter().position(|b| *b == b'\n').unwrap_or(data.len()));
+    Ok(data)
 }
 
 /// The server path is off with `PRISM_NO_DAEMON` (anything but unset, "" or "0") or `--no-daemon`.
