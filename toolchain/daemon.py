@@ -177,29 +177,26 @@ def request(argv: list[str]) -> dict | None:
     path = socket_path()
     if not _dir_is_safe(path.parent):
         return None
-    s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-    s.settimeout(2.0)
-    try:
-        s.connect(str(path))
-        if _peer_uid(s) != os.getuid():
+    with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as s:
+        s.settimeout(2.0)
+        try:
+            s.connect(str(path))
+            if _peer_uid(s) != os.getuid():
+                return None
+            data = json.dumps({"argv": argv, "cwd": os.getcwd(), "umask": current_umask(),
+                               "env": dict(os.environ)}).encode("utf-8", "surrogateescape")
+            sent = socket.send_fds(s, [data], [0, 1, 2])
+            s.sendall(data[sent:])
+            s.shutdown(socket.SHUT_WR)
+            s.settimeout(REQUEST_SECONDS + 10)
+            if s.recv(1) != ACCEPTED:
+                return None
+        except (OSError, ValueError):
             return None
-        data = json.dumps({"argv": argv, "cwd": os.getcwd(), "umask": current_umask(),
-                           "env": dict(os.environ)}).encode("utf-8", "surrogateescape")
-        sent = socket.send_fds(s, [data], [0, 1, 2])
-        s.sendall(data[sent:])
-        s.shutdown(socket.SHUT_WR)
-        s.settimeout(REQUEST_SECONDS + 10)
-        if s.recv(1) != ACCEPTED:
-            return None
-    except (OSError, ValueError):
-        s.close()
-        return None
-    try:
-        answer = parse_answer(_recv_line(s, 1 << 20))
-    except OSError:
-        answer = None
-    finally:
-        s.close()
+        try:  # taken: from here on the fork may have written to stdout/stderr
+            answer = parse_answer(_recv_line(s, 1 << 20))
+        except OSError:
+            answer = None
     return answer or {"status": "lost"}
 
 
