@@ -250,13 +250,13 @@ def _via_server(args: argparse.Namespace) -> int | None:
 def run(args: argparse.Namespace) -> int:
     import os
 
-    from .. import daemon
-
     reported = os.environ.pop(ANSWER_ENV, None)
     if reported is not None:  # the native client's server took this compile and did not end it well
+        from .. import daemon
+
         raise server_failure(daemon.parse_answer(reported.encode("utf-8", "surrogateescape"))
                              or {"status": "lost"}, args.sources)
-    use_daemon, asked = daemon.enabled() and not args.no_daemon, False
+    asked = False  # (a cache hit imports no daemon module: it answers before)
     targets, vulkan_version, spirv_version = resolve_target_env(args)
     options = dict(targets=targets, optimize=args.optimize,
                    defines=parse_defines(args.defines), include_dirs=args.include_dirs,
@@ -273,7 +273,9 @@ def run(args: argparse.Namespace) -> int:
     if "-" in sources:
         if len(sources) > 1:
             raise _bad("'-' (standard input) must be the only source")
-        if use_daemon:  # before this process reads standard input: the server's fork reads it
+        from .. import daemon
+
+        if daemon.enabled() and not args.no_daemon:  # before this process reads standard input: the fork does
             code = _via_server(args)
             if code is not None:
                 return code
@@ -305,6 +307,9 @@ def run(args: argparse.Namespace) -> int:
             if not args.quiet:
                 args.reporter.summary(summary)
             return 0
+    from .. import daemon
+
+    use_daemon = daemon.enabled() and not args.no_daemon
     if use_daemon and not asked:
         code = _via_server(args)
         if code is not None:
