@@ -114,7 +114,7 @@ def native(binary: Path, server: Server, *args, cwd: Path, stdin: str | None = N
 
 
 def by_server(r) -> bool:
-    return any(ln.startswith(EXPLAIN + "server") for ln in r.stderr.splitlines())
+    return any(ln.startswith(EXPLAIN + "server (") for ln in r.stderr.splitlines())
 
 
 def plain(stderr: str) -> str:
@@ -185,6 +185,7 @@ def test_off_by_variable_or_flag(binary, server, tmp_path):
     for args, env in ((["--no-daemon"], {}), ([], {"PRISM_NO_DAEMON": "1"})):
         r = native(binary, server, "cube.glsl", "-q", "-o", "out", *args, cwd=d, env=env)
         assert r.returncode == 0 and not by_server(r), r.stderr
+        assert plain(r.stderr) == "" and f"{EXPLAIN}server: off" in r.stderr
 
 
 def _rewrite(record: Path, change) -> bytes:
@@ -195,7 +196,13 @@ def _rewrite(record: Path, change) -> bytes:
     return old
 
 
-@pytest.mark.parametrize("stale", ["stats", "socket", "env", "mode", "garbage", "missing"])
+WHY = {"stats": "the toolchain's files changed since the server started", "socket": "cannot connect: ",
+       "env": "the server started with another PRISM_LIBRARY_TIMEOUT",
+       "mode": "its directory is not this user's own, mode 0700", "garbage": "a malformed address record",
+       "missing": "no address record"}
+
+
+@pytest.mark.parametrize("stale", sorted(WHY))
 def test_a_stale_record_falls_back_to_python_and_still_compiles(binary, server, tmp_path, stale):
     d = project(tmp_path, "p")
     saved, env = server.record.read_bytes(), {}
@@ -214,7 +221,8 @@ def test_a_stale_record_falls_back_to_python_and_still_compiles(binary, server, 
             server.record.unlink()
         r = native(binary, server, "cube.glsl", "-o", "out", cwd=d, env=env)
         assert r.returncode == 0 and not by_server(r), r.stderr
-        assert r.stderr.startswith("prism: cube.glsl: 1 program(s)") and (d / "out" / "manifest.json").is_file()
+        assert f"{EXPLAIN}server: none ({WHY[stale]}" in r.stderr, r.stderr
+        assert plain(r.stderr).startswith("prism: cube.glsl: 1 program(s)") and (d / "out" / "manifest.json").is_file()
     finally:
         os.chmod(server.dir, 0o700)
         server.record.write_bytes(saved)
@@ -298,7 +306,7 @@ def test_a_time_out_and_a_lost_server_are_reported_not_compiled_again(binary, tm
             client = subprocess.Popen([str(binary), "mac.glsl", "-o", "out"], cwd=tmp_path, env=_env(s),
                                       stdout=subprocess.PIPE, stderr=err, text=True)
             deadline = time.monotonic() + 60
-            while EXPLAIN + "server" not in log.read_text() and time.monotonic() < deadline:
+            while EXPLAIN + "server (" not in log.read_text() and time.monotonic() < deadline:
                 time.sleep(0.02)
             s.proc.kill()
             client.wait(timeout=60)

@@ -23,6 +23,14 @@ mod server;
 
 use std::ffi::OsString;
 
+/// `PRISM_COMPILE_EXPLAIN=1`: one line on stderr saying which path answered, or why a native one missed
+/// (a debugging aid; the variable is not part of any key).
+pub(crate) fn explain(line: &str) {
+    if std::env::var_os("PRISM_COMPILE_EXPLAIN").is_some_and(|v| v == "1") {
+        eprintln!("prism-compile: {line}");
+    }
+}
+
 fn main() {
     let args: Vec<OsString> = std::env::args_os().skip(1).collect();
     let answered = std::panic::catch_unwind(|| {

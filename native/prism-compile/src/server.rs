@@ -38,22 +38,29 @@ const MAX_ANSWER: u64 = 1 << 20;
 /// The compile's exit status when a warm server answered it, else None (nothing done).
 pub fn answer(inst: &crate::install::Install, args: &[OsString]) -> Option<i32> {
     if !enabled(args) {
+        crate::explain("server: off (PRISM_NO_DAEMON or --no-daemon)");
         return None;
     }
-    let explain = std::env::var_os("PRISM_COMPILE_EXPLAIN").is_some_and(|v| v == "1");
-    let (mut sock, budget, where_) = connect(inst)?;
-    let request = request_bytes(args)?;
-    send_with_fds(&sock, &request).ok()?;
-    sock.shutdown(std::net::Shutdown::Write).ok()?;
-    sock.set_read_timeout(Some(Duration::from_secs_f64(budget + MARGIN_SECONDS))).ok()?;
+    let (mut sock, budget, where_) = match connect(inst) {
+        Ok(found) => found,
+        Err(why) => {
+            crate::explain(&format!("server: none ({why})"));
+            return None;
+        }
+    };
+    let Some(request) = request_bytes(args) else {
+        crate::explain("server: not asked (an argument, the directory or the environment is not UTF-8)");
+        return None;
+    };
+    let sent = send_with_fds(&sock, &request).and_then(|_| sock.shutdown(std::net::Shutdown::Write));
+    let timeout = sock.set_read_timeout(Some(Duration::from_secs_f64(budget + MARGIN_SECONDS)));
     let mut first = [0u8; 1];
-    match sock.read(&mut first) {
-        Ok(1) if first[0] == ACCEPTED => {}
-        _ => return None, // refused, malformed, or no answer: nothing was done with our fds
+    let taken = sent.is_ok() && timeout.is_ok() && matches!(sock.read(&mut first), Ok(1) if first[0] == ACCEPTED);
+    if !taken {
+        crate::explain("server: did not take the request"); // nothing was done with our fds
+        return None;
     }
-    if explain {
-        eprintln!("prism-compile: server ({})", where_.display());
-    }
+    crate::explain(&format!("server ({})", where_.display()));
     // From here on the fork may have written to our stdout/stderr: no fallback compile.
     let line = answer_line(&mut sock).unwrap_or_default(); // timed out or broken: no answer
     if let Some(code) = exit_code(&line) {
@@ -131,18 +138,25 @@ fn record_path(inst: &crate::install::Install) -> Option<PathBuf> {
     Some(runtime_root()?.join(format!("prism-{}", uid())).join(format!("native-{}.json", &key[..20])))
 }
 
+/// Why a record is not used (the `PRISM_COMPILE_EXPLAIN` line).
+fn or_why<T>(found: Option<T>, why: &str) -> Result<T, String> {
+    found.ok_or_else(|| why.to_owned())
+}
+
 /// The server's socket, its time budget per request and the socket's path — when its record holds.
-fn connect(inst: &crate::install::Install) -> Option<(UnixStream, f64, PathBuf)> {
-    let record = record_path(inst)?;
-    if !dir_is_safe(record.parent()?) {
-        return None;
+fn connect(inst: &crate::install::Install) -> Result<(UnixStream, f64, PathBuf), String> {
+    let record = or_why(record_path(inst), "no runtime directory or install root")?;
+    if !dir_is_safe(record.parent().unwrap_or(Path::new("/"))) {
+        return Err("its directory is not this user's own, mode 0700".into());
     }
     let mut text = Vec::new();
-    std::fs::File::open(&record).ok()?.take(MAX_RECORD).read_to_end(&mut text).ok()?;
-    let doc: Value = serde_json::from_slice(&text).ok()?;
-    let sock_path = PathBuf::from(doc.get("socket")?.as_str()?);
-    let budget = doc.get("request_seconds")?.as_f64().filter(|b| b.is_finite() && *b > 0.0)?;
-    for (name, value) in doc.get("env")?.as_object()? {
+    let read = std::fs::File::open(&record).and_then(|f| f.take(MAX_RECORD).read_to_end(&mut text));
+    or_why(read.ok(), "no address record")?;
+    let doc: Value = or_why(serde_json::from_slice(&text).ok(), "a malformed address record")?;
+    let sock_path = PathBuf::from(or_why(doc.get("socket").and_then(Value::as_str), "a malformed address record")?);
+    let budget = doc.get("request_seconds").and_then(Value::as_f64).filter(|b| b.is_finite() && *b > 0.0);
+    let budget = or_why(budget, "a malformed address record")?;
+    for (name, value) in or_why(doc.get("env").and_then(Value::as_object), "a malformed address record")? {
         let here = std::env::var_os(name);
         let same = match value {
             Value::Null => here.is_none(),
@@ -150,15 +164,21 @@ fn connect(inst: &crate::install::Install) -> Option<(UnixStream, f64, PathBuf)>
             _ => false,
         };
         if !same {
-            return None;
+            return Err(format!("the server started with another {name}"));
         }
     }
-    if !crate::install::stats_match(doc.get("stats")?) || !dir_is_safe(sock_path.parent()?) {
-        return None;
+    if !doc.get("stats").is_some_and(crate::install::stats_match) {
+        return Err("the toolchain's files changed since the server started".into());
     }
-    let sock = UnixStream::connect(&sock_path).ok()?;
-    sock.set_write_timeout(Some(Duration::from_secs(2))).ok()?;
-    (peer_uid(&sock)? == uid()).then_some((sock, budget, sock_path))
+    if !dir_is_safe(sock_path.parent().unwrap_or(Path::new("/"))) {
+        return Err("the socket's directory is not this user's own, mode 0700".into());
+    }
+    let sock = UnixStream::connect(&sock_path).map_err(|e| format!("cannot connect: {e}"))?;
+    sock.set_write_timeout(Some(Duration::from_secs(2))).map_err(|e| e.to_string())?;
+    if peer_uid(&sock) != Some(uid()) {
+        return Err("the socket's peer is another user".into());
+    }
+    Ok((sock, budget, sock_path))
 }
 
 fn peer_uid(sock: &UnixStream) -> Option<u32> {
