@@ -30,7 +30,7 @@ use std::time::Duration;
 const ACCEPTED: u8 = b'A';
 /// `commands.compile.ANSWER_ENV`: the answer the Python CLI reports (compiling nothing).
 const ANSWER_ENV: &str = "PRISM_COMPILE_SERVER_ANSWER";
-/// `daemon.RECORD_ENV`'s margin: the client waits the server's budget plus this.
+/// How much longer than the server's time budget per request (from its record) the client waits.
 const MARGIN_SECONDS: f64 = 10.0;
 const MAX_RECORD: u64 = 16 << 20;
 const MAX_ANSWER: u64 = 1 << 20;
