@@ -38,6 +38,23 @@ def binding_table(program, target):
     return _spirv.binding_table(program, target)
 '''
 
+ENV_EMITTER = '''
+"""An emitter that reports the environment and directory it runs in (as an error)."""
+import os
+
+from toolchain.back import spirv as _spirv
+from toolchain.errors import error
+
+
+def emit(req):
+    raise error("", 0, 0, f"mark={os.environ.get('PRISM_TEST_MARK')} off={os.environ.get('PRISM_NO_DAEMON')} "
+                          f"cwd={os.getcwd()}")
+
+
+def binding_table(program, target):
+    return _spirv.binding_table(program, target)
+'''
+
 CRASH_PROFILE = '''
 name = "crash"
 description = "aborts in the native core (a test target)"
@@ -261,6 +278,9 @@ def crash_server(tmp_path_factory):
     (base / "targets" / "crash.toml").write_text(textwrap.dedent(CRASH_PROFILE))
     (base / "emitters").mkdir()
     (base / "emitters" / "crash_emitter.py").write_text(CRASH_EMITTER)
+    (base / "targets" / "envdump.toml").write_text(textwrap.dedent(CRASH_PROFILE).replace('"crash"', '"envdump"')
+                                                   .replace("crash_emitter", "env_emitter"))
+    (base / "emitters" / "env_emitter.py").write_text(ENV_EMITTER)
     s = Server({"PRISM_TARGETS_DIR": str(base / "targets"),
                 "PYTHONPATH": os.pathsep.join([str(ROOT), str(base / "emitters")])})
     yield s
@@ -316,3 +336,12 @@ def test_a_time_out_and_a_lost_server_are_reported_not_compiled_again(binary, tm
         assert not (tmp_path / "out").exists()
     finally:
         s.stop()
+
+
+def test_the_fork_runs_in_the_clients_environment_and_directory(binary, crash_server, tmp_path):
+    d = project(tmp_path, "p")
+    r = native(binary, crash_server, "cube.glsl", "--targets", "envdump", "-o", "out", cwd=d,
+               env={"PRISM_TEST_MARK": "from-the-client"})
+    assert by_server(r) and r.returncode == 1, r.stderr
+    # exactly the client's environment (PRISM_NO_DAEMON as the client has it: the fork asks no server anyway)
+    assert plain(r.stderr) == f"prism: error: mark=from-the-client off=0 cwd={d}\n"

@@ -10,8 +10,8 @@ One request form, for both clients (the Python CLI here, the native `prism-compi
 native/prism-compile/src/server.rs): the client passes its stdin, stdout and stderr (SCM_RIGHTS) and a
 JSON request `{"argv": [the arguments after `compile`], "cwd", "umask", "env": {its environment}}`, then
 shuts down writing. A FORK of the warm server takes the request (answering `ACCEPTED`, one byte, before
-it touches the fds), puts the fds on 0/1/2, takes the client's environment (with PRISM_NO_DAEMON=1: a
-fork never starts a server), working directory and umask, and runs the ordinary CLI,
+it touches the fds), puts the fds on 0/1/2, takes the client's environment (exactly: `enabled()` is off in
+a fork, which never asks or starts a server), working directory and umask, and runs the ordinary CLI,
 `toolchain.cli.main(["compile", *argv])` — parsing, the result cache, diagnostics, --errfmt/--color and
 exit status are exactly a local compile's — then answers `{"status": "exit", "code": N}`. A C++ abort
 kills only that fork; the server answers `{"status": "crash", "message", "where"}` for it (also for a
@@ -61,7 +61,9 @@ _parser = None  # the server's `prism compile` parser, built once (`_warm`)
 
 
 def enabled() -> bool:
-    return os.environ.get(OFF_ENV, "") in ("", "0")
+    """Whether `prism compile` may use (and start) a server: not with PRISM_NO_DAEMON=1, and never in a
+    request's fork (which compiles itself: no recursion, no server started from a server)."""
+    return _serving is None and os.environ.get(OFF_ENV, "") in ("", "0")
 
 
 def current_umask() -> int:
@@ -359,9 +361,8 @@ def _adopt(fds: list[int], request: dict) -> None:
         old = getattr(sys, name)
         setattr(sys, name, open(fd, "r" if fd == 0 else "w", encoding=old.encoding, errors=old.errors,
                                 closefd=False, buffering=1 if fd == 2 or os.isatty(fd) else -1))
-    os.environ.clear()
+    os.environ.clear()  # exactly the client's (`enabled()` is off in the fork whatever PRISM_NO_DAEMON says)
     os.environ.update(request["env"])
-    os.environ[OFF_ENV] = "1"  # the fork compiles; it never starts (or asks) a server
     tempfile.tempdir = None  # the client's TMPDIR
     os.chdir(request["cwd"])
     os.umask(request["umask"] & 0o777)
