@@ -292,9 +292,9 @@ void main() { frag = texture(sampler2D(tex, smp), uv); }
 
 def _warm() -> None:
     """Load everything a compile touches and build every glslang table a compile needs: the tables
-    one by one, then one whole compile of a small program to every default target through the CLI
-    (what a request's fork would otherwise import and set up again each time: the CLI and its parser,
-    descriptors, the MSL check, writing)."""
+    one by one, then one whole compile of a small program to every default target (what a request's
+    fork would otherwise import and set up again each time: descriptors, the MSL check, writing), and
+    the CLI's modules and its `prism compile` parser (built once: each fork parses with it)."""
     from . import compiler, pipeline  # noqa: F401
     from . import targets as targets_mod
     from ._native_loader import warm_glslang
@@ -324,7 +324,8 @@ def _warm() -> None:
     global _parser
     _parser = cli.build_parser("compile")
     _parser.parse_args(["compile", str(src), "-q"])
-    import ctypes, resource  # noqa: E401,F401 - what `harden_worker` imports in each fork
+    import ctypes  # noqa: F401 - what `harden_worker` imports in each fork
+    import resource  # noqa: F401
 
 
 def _recv_request(conn: socket.socket) -> tuple[object, list[int]]:
