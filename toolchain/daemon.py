@@ -328,6 +328,23 @@ def _warm() -> None:
     import resource  # noqa: F401
 
 
+def _prefault() -> None:
+    """A spare's head start: compile the warm-up program once (no MSL check: never a clang run here),
+    so that the pages a compile writes — shared with the server until then, copy-on-write — are this
+    fork's own before its request comes. Measured on the cube: ~5 ms less CPU and wall per request,
+    for ~20 ms of CPU between requests."""
+    from .build_one import compile_to_dir
+    from .options import CompileOptions
+
+    try:
+        with tempfile.TemporaryDirectory(prefix="prism-warm-") as tmp:
+            src = Path(tmp) / "warm.glsl"
+            src.write_text(_WARM_SOURCE)
+            compile_to_dir([str(src)], str(Path(tmp) / "out"), CompileOptions(msl_check=False))
+    except Exception:  # noqa: BLE001 - only a head start
+        pass
+
+
 def _recv_request(conn: socket.socket) -> tuple[object, list[int]]:
     """(the decoded request, the fds that came with it); the fds are the caller's to close."""
     data, fds, flags, _ = socket.recv_fds(conn, 65536, 3)
@@ -389,7 +406,7 @@ def _run_cli(argv: list[str]) -> int:
     return (code or 0) & 0xFF
 
 
-def _child(chan: socket.socket, done_w: int, crumb, server: int) -> None:
+def _child(chan: socket.socket, done_w: int, crumb, server: int, head_start: bool) -> None:
     """A forked child, made before its request comes (the fork is off the request's path): wait for the
     connection the server passes over `chan`, take the request, run the CLI on the client's fds, answer,
     and exit — whatever happens (also when the server goes without passing one)."""
@@ -403,6 +420,9 @@ def _child(chan: socket.socket, done_w: int, crumb, server: int) -> None:
 
         harden_worker(server)
         faulthandler.disable()  # a crash is reported by the server (naming the library), not as a dump
+        if head_start:
+            _prefault()
+        os.write(done_w, b"R\n")
         _native_loader.breadcrumb = crumb.enter
         _, passed, _, _ = socket.recv_fds(chan, 1, 1)
         chan.close()
@@ -448,6 +468,7 @@ class _Active:
         self.started = time.monotonic()
         self.what = "the request"
         self.answered = False
+        self.ready = False  # a spare: it has made its head start (`_prefault`) and waits
         self.buf = b""
 
 
@@ -514,8 +535,9 @@ def serve() -> None:
     active: dict[int, _Active] = {}  # by done_r
     spare: _Active | None = None
 
-    def fork_spare() -> _Active:
-        slot = next(i for i in range(MAX_ACTIVE + 1) if i not in {a.slot for a in active.values()})
+    def fork_spare(head_start: bool = True) -> _Active:
+        taken = {a.slot for a in active.values()} | ({spare.slot} if spare is not None else set())
+        slot = next(i for i in range(MAX_ACTIVE + 1) if i not in taken)
         crumbs[slot].clear()
         done_r, done_w = os.pipe()
         chan, child_chan = socket.socketpair(socket.AF_UNIX, socket.SOCK_STREAM)
@@ -526,12 +548,12 @@ def serve() -> None:
             os.close(lock)
             os.close(done_r)
             chan.close()
-            for other in active.values():  # else another client's EOF waits for this fork
-                for sock in (other.conn, other.chan):
+            for other in [*active.values(), *([spare] if spare is not None else [])]:
+                for sock in (other.conn, other.chan):  # else another client's EOF waits for this fork
                     if sock is not None:
                         sock.close()
                 os.close(other.done_r)
-            _child(child_chan, done_w, crumbs[slot], me)  # never returns
+            _child(child_chan, done_w, crumbs[slot], me, head_start)  # never returns
         os.close(done_w)
         child_chan.close()
         return _Active(pid, chan, done_r, slot)
@@ -562,8 +584,12 @@ def serve() -> None:
             if not ready and not active and time.monotonic() - last >= idle:
                 return
             for r in ready:
-                if spare is not None and r == spare.done_r:  # the spare died: the next request forks anew
-                    reap(spare)
+                if spare is not None and r == spare.done_r:
+                    chunk = os.read(r, 4096)
+                    if chunk:
+                        spare.ready = spare.ready or b"R\n" in chunk
+                        continue
+                    reap(spare)  # the spare died: the next request forks anew
                     spare = None
                     continue
                 if r is srv:
@@ -575,13 +601,17 @@ def serve() -> None:
                     if _peer_uid(conn) != os.getuid():
                         conn.close()
                         continue
-                    a, spare = spare or fork_spare(), None
+                    if spare is not None and spare.ready:
+                        a, spare = spare, None
+                    else:  # none, or still making its head start: a fork of its own, at once
+                        a = fork_spare(head_start=False)
                     try:
                         socket.send_fds(a.chan, [b"c"], [conn.fileno()])
                     except OSError:  # it died just now: it answers nothing, the client compiles locally
                         conn.close()
                         reap(a)
-                        spare = fork_spare()
+                        if spare is None:
+                            spare = fork_spare()
                         continue
                     a.conn, a.started = conn, time.monotonic()
                     active[a.done_r] = a
@@ -602,7 +632,9 @@ def serve() -> None:
                     del active[r]
                     last = time.monotonic()
                     if spare is None:  # the next request's fork, made now (forking the server while a
-                        spare = fork_spare()  # request runs beside it slowed that request down, measured)
+                        # request ran beside it slowed that request, measured); its head start only when
+                        # no other request runs (it costs a small compile's CPU)
+                        spare = fork_spare(head_start=not active)
             now = time.monotonic()
             for r, a in list(active.items()):
                 c = crumbs[a.slot].read()
