@@ -27,7 +27,11 @@ request over its time budget), which the client reports as a local compile would
   server answers only peers of its own uid, and the client talks only to a server of its own uid.
 - Requests are served concurrently, each in its fork, at most `MAX_ACTIVE` at once (more wait in the
   listen backlog); each library call has the pool's time budget and each request `REQUEST_SECONDS`.
-  A fork always exits: it never returns into the server's loop.
+  A fork always exits: it never returns into the server's loop. The next request's fork is made ahead
+  (the spare, forked when the previous request's fork has exited, with its head start `_prefault` when
+  no request runs): the fork and its first-touch page faults are off the request's path. The garbage
+  collector's generations are frozen before any fork (`gc.freeze`), and each fork parses with the
+  parser the server built; answers are one line of JSON.
 - A client that gets no `ACCEPTED` (no server, a refused or malformed request) compiles locally: nothing
   was written. After `ACCEPTED` it reports what the server answers, or that it answered nothing.
 - The server exits after PRISM_DAEMON_IDLE seconds without a request (default 900).
