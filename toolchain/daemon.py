@@ -2,7 +2,7 @@
 
 A cold `prism compile` pays for the interpreter, Prism's imports and, above all, glslang building its
 built-in symbol tables (Vulkan GLSL 450 for the hub, GL 450/330 and ES 300 for the output re-parse):
-~0.3 s for the cube, of which the compile itself is ~15 ms. So after a cold compile, `prism compile`
+~0.3 s for the cube, of which the compile itself is ~30 ms. So after a cold compile, `prism compile`
 leaves a server behind (like a build daemon): it has loaded the native core, imported the CLI and warmed
 every table, and serves later calls over a per-user Unix socket.
 
