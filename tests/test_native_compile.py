@@ -74,8 +74,9 @@ def run(front, tmp_path):
 
 
 def explained(r) -> str:
-    """The path the binary reports (PRISM_COMPILE_EXPLAIN), e.g. 'direct: hit; key …'."""
-    lines = [ln for ln in r.stderr.splitlines() if ln.startswith("prism-compile: ")]
+    """What the direct path reports (PRISM_COMPILE_EXPLAIN), e.g. 'direct: hit; key …' (the server path
+    adds its own line after a miss)."""
+    lines = [ln for ln in r.stderr.splitlines() if ln.startswith("prism-compile: direct")]
     assert len(lines) == 1, r.stderr
     return lines[0].removeprefix("prism-compile: ")
 
