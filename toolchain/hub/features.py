@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import lru_cache
 
 from ..errors import error
 from ..front.model import StageSource
@@ -105,8 +106,20 @@ class Finding:
 
 
 def used_features(spirv: bytes | Module) -> dict[str, Finding]:
-    """The known features a stage's SPIR-V uses, each with the identifier to blame."""
-    mod = spirv if isinstance(spirv, Module) else Module.from_bytes(spirv)
+    """The known features a stage's SPIR-V uses, each with the identifier to blame. A binary is scanned
+    once however many targets ask (the compile asks per target and stage; most targets share the hub's
+    bytes): the result is a fresh dict each time."""
+    if isinstance(spirv, Module):
+        return _scan(spirv)
+    return dict(_used_by_binary(bytes(spirv)))
+
+
+@lru_cache(maxsize=64)
+def _used_by_binary(spirv: bytes) -> dict[str, Finding]:
+    return _scan(Module.from_bytes(spirv))
+
+
+def _scan(mod: Module) -> dict[str, Finding]:
     names = mod.names()
     caps, exts, modes, ops = set(), set(), set(), set()
     dims: dict[int, int] = {}  # image type id -> Dim

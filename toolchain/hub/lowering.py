@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import struct
+from functools import lru_cache
 
 from .._native_loader import native
 from .spirv import SC, Dec, Instruction, Module, Op
@@ -214,17 +215,23 @@ def _literal(v) -> str:
 
 def lower_for_target(data: bytes, target, env: str) -> tuple[bytes, list[str]]:
     """The hub SPIR-V of one stage as `target` takes it (its profile's `[lowering]`), and the features
-    lowered ("push_constants", "spec_constants")."""
+    lowered ("push_constants", "spec_constants"). Targets with the same `[lowering]` share one result."""
+    lowered, done = _lowered(bytes(data), target.lowers("push_constants"), target.lowers("spec_constants"), env)
+    return lowered, list(done)
+
+
+@lru_cache(maxsize=64)
+def _lowered(data: bytes, push_constants: str, spec_constants: str, env: str) -> tuple[bytes, tuple[str, ...]]:
     done = []
     mod = Module.from_bytes(data)
-    if target.lowers("push_constants") == "uniform_block" and lower_push_constants(mod):
+    if push_constants == "uniform_block" and lower_push_constants(mod):
         data = mod.to_bytes()
         done.append("push_constants")
-    mode = target.lowers("spec_constants")
-    if has_spec_constants(mod) and (mode == "freeze" or (mode == "unless_array_size" and spec_sized_arrays(mod))):
+    if has_spec_constants(mod) and (spec_constants == "freeze" or
+                                    (spec_constants == "unless_array_size" and spec_sized_arrays(mod))):
         data = freeze_spec_constants(data, env)
         done.append("spec_constants")
-    return data, done
+    return data, tuple(done)
 
 
 def note_lowered_push_constants(reflection: dict, target: str) -> None:
