@@ -424,3 +424,61 @@ def test_parallel_glsl_checker_reports_what_the_inline_check_would():
         checker.close()
     d = ei.value.diagnostics[0]
     assert d.file.endswith("cube.glsl") and "glslang rejected the emitted essl300 fragment code" in d.message
+
+
+def test_parallel_checker_reparses_hlsl_as_the_inline_check_would():
+    """The checker process also re-parses HLSL outputs (glslang's HLSL front end), with the emitter's words."""
+    from toolchain import targets as targets_mod
+    from toolchain._native_loader import native
+    from toolchain.back.glsl_check import Checker
+    from toolchain.back.spirv_cross_hlsl import rejected
+    from toolchain.errors import PrismError
+    from toolchain.hub.lines import first_line
+
+    deferred = toolchain.compile(str(CUBE), targets=["hlsl5", "glsl330"])
+    checker = Checker(targets_mod.resolve(["hlsl5", "glsl330"]))
+    assert checker.hlsl and checker.dialects == [(330, False)]
+    try:
+        checker.check(deferred, str(CUBE))  # the real outputs pass
+    finally:
+        checker.close()
+    out = deferred.programs["cube"].outputs["hlsl5"]["vertex"]
+    out.code += "\nthis is not hlsl;\n"
+    with pytest.raises(native().NativeError) as inline:
+        native().hlsl_to_spirv(out.code, "vertex", out.entry)
+    checker = Checker(targets_mod.resolve(["hlsl5"]))
+    assert checker.hlsl and checker.dialects == []
+    try:
+        with pytest.raises(PrismError) as ei:
+            checker.check(deferred, str(CUBE))
+    finally:
+        checker.close()
+    d = ei.value.diagnostics[0]
+    st = deferred.unit.program("cube").stages["vertex"]
+    assert (d.file, d.line) == (st.file, first_line(st))
+    assert d.message == f"target hlsl5 (vertex): {rejected('hlsl5', 'vertex', str(inline.value))}"
+    last = len(out.code.splitlines())  # glslang's complaint is at the appended line
+    assert f"glslang's HLSL front end rejected the emitted hlsl5 vertex code: {last}:1: " in d.message
+
+
+def test_a_deferred_check_leaves_the_hlsl_reparse_to_the_checker(monkeypatch):
+    """With `defer_glsl_checks` (a one-shot compile with its checker process) the HLSL emitter does not
+    re-parse its output itself; without it, it re-parses every stage."""
+    import toolchain.back.spirv_cross_hlsl as H
+    from toolchain.compiler import compile_source
+    from toolchain.options import CompileOptions
+
+    real, calls = H.native(), []
+
+    class Counting:
+        def __getattr__(self, name):
+            if name == "hlsl_to_spirv":
+                return lambda *a, **k: calls.append(a[1]) or real.hlsl_to_spirv(*a, **k)
+            return getattr(real, name)
+
+    monkeypatch.setattr(H, "native", lambda: Counting())
+    compile_source([str(CUBE)], CompileOptions(targets=["hlsl5"]))
+    assert sorted(calls) == ["fragment", "vertex"]
+    calls.clear()
+    compile_source([str(CUBE)], CompileOptions(targets=["hlsl5"], defer_glsl_checks=True))
+    assert calls == []

@@ -17,8 +17,8 @@ class CompileOptions:
     msl_version: str = "2.1"
     msl_ios: bool = False
     gl_uniforms: str = "plain"  # GL-style sources on GL targets: "plain" uniforms by name | "blocks"
-    # The glslang re-parse of GLSL outputs is left to the caller (toolchain.back.glsl_check runs it in a
-    # parallel process); it does not change any output, so it is not part of as_dict().
+    # The glslang re-parse of GLSL and HLSL outputs is left to the caller (toolchain.back.glsl_check runs
+    # it in a parallel process); it does not change any output, so it is not part of as_dict().
     defer_glsl_checks: bool = False
     # The clang -fsyntax-only check of MSL outputs against Prism's Metal-stdlib shim (when clang is
     # installed; toolchain.back.msl.check), run by compile_to_dir; it changes no output either.

@@ -1,9 +1,11 @@
-"""The glslang re-parse of emitted GLSL/ESSL, run in a process of its own beside the compile.
+"""The glslang re-parse of emitted GLSL/ESSL and HLSL, run in a process of its own beside the compile.
 
-glslang builds a built-in symbol table per GLSL dialect on first use (~100 ms for 450, ~20 ms for
-330, ~7 ms for 300 es here), and the hub's Vulkan 450 table is another. A one-shot `prism compile`
-forks this checker first: it builds the GL tables on the second core while the compile worker builds
-the Vulkan one, then re-parses the outputs it is sent. Results are exactly those of the in-line check.
+glslang builds a built-in symbol table per dialect on first use (~100 ms for GL 450, ~20 ms for
+330, ~7 ms for 300 es, ~25 ms for its HLSL front end here), and the hub's Vulkan 450 table is another.
+A one-shot `prism compile` forks this checker beside the compile worker: it builds the GL and HLSL
+tables on the second core while the worker builds the Vulkan one and compiles, then re-parses the
+outputs it is sent. Results are exactly those of the in-line checks (the emitters' own, which a compile
+without a checker runs: `CompileOptions.defer_glsl_checks` says the caller runs them here instead).
 """
 from __future__ import annotations
 
@@ -13,8 +15,10 @@ from multiprocessing.connection import wait
 
 from ..errors import Diagnostic, PrismError, error
 
+GL_EMITTER, HLSL_EMITTER = "spirv_cross_glsl", "spirv_cross_hlsl"
 
-def _checker(conn, dialects: list[tuple[int, bool]], parent: int) -> None:
+
+def _checker(conn, dialects: list[tuple[int, bool]], hlsl: bool, parent: int) -> None:
     import faulthandler
 
     from ..pool import harden_worker
@@ -26,55 +30,75 @@ def _checker(conn, dialects: list[tuple[int, bool]], parent: int) -> None:
     n = native()
     for version, es in dialects:  # warm: build each dialect's built-in symbol table now
         warm_glslang(version, es)
+    if hlsl:
+        warm_glslang(hlsl=True)
     try:
         items = conn.recv()
     except EOFError:
         return
-    conn.send([(key, n.glsl_check(code, stage)) for key, code, stage in items])
+    conn.send([(key, _reparse(n, emitter, code, stage, entry)) for key, emitter, code, stage, entry in items])
+
+
+def _reparse(n, emitter: str, code: str, stage: str, entry: str) -> str | None:
+    """glslang's complaint about one output (None: it parses), as the emitter's in-line check words it."""
+    if emitter == GL_EMITTER:
+        return n.glsl_check(code, stage)
+    try:
+        n.hlsl_to_spirv(code, stage, entry)
+    except n.NativeError as exc:
+        return str(exc)
+    return None
 
 
 class Checker:
-    """A forked checker process for the GLSL dialects of `targets` (Target profiles)."""
+    """A forked checker process for the GLSL dialects and HLSL of `targets` (Target profiles)."""
 
     def __init__(self, targets):
-        gl = [t for t in targets if t.emitter == "spirv_cross_glsl"]
+        gl = [t for t in targets if t.emitter == GL_EMITTER]
         if gl:  # (the emitter's module only when a GL target is asked for)
             from . import spirv_cross_glsl
 
             self.dialects = sorted({spirv_cross_glsl.dialect(t) for t in gl})
         else:
             self.dialects = []
+        self.hlsl = any(t.emitter == HLSL_EMITTER for t in targets)
+        self.emitters = {t.name: t.emitter for t in targets if t.emitter in (GL_EMITTER, HLSL_EMITTER)}
         self.proc = None
         self.sent = False
-        if self.dialects:
+        if self.emitters:
             ctx = mp.get_context("fork")
             self.conn, child = ctx.Pipe()
-            self.proc = ctx.Process(target=_checker, args=(child, self.dialects, os.getpid()), daemon=True)
+            self.proc = ctx.Process(target=_checker, args=(child, self.dialects, self.hlsl, os.getpid()), daemon=True)
             self.proc.start()
             child.close()
 
     def check(self, bundle, source: str) -> None:
-        """Re-parse every GLSL output of `bundle`; raise the same error the in-line check would."""
+        """Re-parse every GLSL and HLSL output of `bundle`; raise the same error the in-line check would."""
         if self.proc is None:
             return
-        from .. import targets as targets_mod
-        from .spirv_cross_glsl import rejected
-
-        profiles = targets_mod.all_targets()
-        items = [((prog, t, stage), out.code, stage)
+        items = [((prog, t, stage), self.emitters[t], out.code, stage, out.entry)
                  for prog, pb in bundle.programs.items() for t, stages in pb.outputs.items()
-                 if profiles[t].emitter == "spirv_cross_glsl" for stage, out in stages.items()]
+                 if t in self.emitters for stage, out in stages.items()]
         self.conn.send(items)
         self.sent = True
         ready = wait([self.conn, self.proc.sentinel])
         if self.conn not in ready and not self.conn.poll():
-            raise PrismError(Diagnostic(source, 0, 0, f"internal error in glslang while checking the GLSL "
+            raise PrismError(Diagnostic(source, 0, 0, f"internal error in glslang while checking the GLSL/HLSL "
                                                       f"outputs of {source} (checker exited with {self.proc.exitcode})"))
         for (prog, t, stage), problem in self.conn.recv():
             if problem:
                 st = bundle.unit.program(prog).stages[stage] if bundle.unit else None
                 file, line = (st.file, st.origin(1)[1]) if st else (source, 0)
-                raise error(file, line, 1, f"target {t} ({stage}): {rejected(t, stage, problem)}")
+                raise error(file, line, 1, f"target {t} ({stage}): {self._words(t, stage, problem)}")
+
+    def _words(self, target: str, stage: str, problem: str) -> str:
+        if self.emitters[target] == GL_EMITTER:
+            from .spirv_cross_glsl import rejected
+
+            return rejected(target, stage, problem)
+        from .spirv_cross_hlsl import rejected
+
+        return rejected(target, stage, problem)
 
     def close(self) -> None:
         if self.proc is not None:

@@ -66,12 +66,16 @@ def emit(req: EmitRequest) -> Emitted:
         fixup_clipspace=req.fixup["z"] == "to_zero_one" or "fixup_clipspace" in user,
         flip_vert_y=req.fixup["flip_y"] or "flip_vert_y" in user,
         bindings=bindings, root_constants=None if rc is None else (rc, SPACE))
-    try:
-        native().hlsl_to_spirv(code, req.stage, entry)
-    except Exception as exc:  # noqa: BLE001 - glslang's log becomes the message
-        raise RuntimeError(f"glslang's HLSL front end rejected the emitted {req.target.name} {req.stage} code: "
-                           f"{first_error(str(exc))}") from None
+    if not getattr(req.options, "defer_glsl_checks", False):  # (else toolchain.back.glsl_check re-parses it)
+        try:
+            native().hlsl_to_spirv(code, req.stage, entry)
+        except Exception as exc:  # noqa: BLE001 - glslang's log becomes the message
+            raise RuntimeError(rejected(req.target.name, req.stage, str(exc))) from None
     return Emitted(code=code, entry=entry)
+
+
+def rejected(target: str, stage: str, problem: str) -> str:
+    return f"glslang's HLSL front end rejected the emitted {target} {stage} code: {first_error(problem)}"
 
 
 def first_error(log: str) -> str:
