@@ -231,6 +231,55 @@ def test_a_target_profile_and_emitter_need_nothing_else(tmp_path):
     assert all(c["render_status"] == "ok" for c in mx["cells"]), [c["diagnostics"] for c in mx["cells"]]
 
 
+def test_an_emitter_installed_in_site_packages_is_found_without_site_at_start(tmp_path):
+    """The launcher starts Python without site-packages (-S); an emitter module that lives only there
+    is still found (site-packages turn on when an emitter is not one of Prism's), and a compile to
+    Prism's own targets leaves them off."""
+    import os
+    import subprocess
+    import sys
+
+    profiles = tmp_path / "targets"
+    shutil.copytree(ROOT / "targets", profiles)
+    (profiles / "hexdump.toml").write_text(textwrap.dedent('''
+        name = "hexdump"
+        description = "SPIR-V under another name (a throwaway target)"
+        emitter = "throwaway_site_emitter"
+        extension = "spv"
+        stages = ["vertex", "fragment"]
+        clip_space = { y = "down", z = "0..1" }
+        renderers = ["lavapipe"]
+        descriptor = "vulkan"
+        default = false
+
+        [options]
+        vulkan = "1.1"
+        spirv = "1.3"
+    '''))
+    env = dict(os.environ, PRISM_TARGETS_DIR=str(profiles), PYTHONUSERBASE=str(tmp_path / "userbase"),
+               PYTHONPATH=str(ROOT), PRISM_NO_DAEMON="1", PRISM_NO_CACHE="1")
+    env.pop("PYTHONNOUSERSITE", None)
+    user_site = Path(subprocess.run([sys.executable, "-c", "import site; print(site.getusersitepackages())"],
+                                    env=env, capture_output=True, text=True, check=True).stdout.strip())
+    user_site.mkdir(parents=True)
+    (user_site / "throwaway_site_emitter.py").write_text(THROWAWAY_EMITTER)
+    probe = ("import sys; from toolchain.cli import main; rc = main(sys.argv[1:]); "
+             "print('site' in sys.modules, file=sys.stderr); sys.exit(rc)")
+
+    def compile_(*targets):
+        return subprocess.run([sys.executable, "-S", "-c", probe, "compile", str(SHADERS / "cube.glsl"), "-q",
+                               "--targets", ",".join(targets), "-o", "out"], cwd=tmp_path, env=env,
+                              capture_output=True, text=True, timeout=120)
+
+    r = compile_("hexdump", "spirv")
+    assert r.returncode == 0, r.stderr
+    manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())
+    data = (tmp_path / "out" / manifest["programs"]["cube"]["targets"]["hexdump"]["vertex"]["file"]).read_bytes()
+    assert data[:4] == bytes.fromhex("03022307")  # the site-packages emitter wrote it
+    r = compile_("spirv", "msl")
+    assert r.returncode == 0 and r.stderr.strip() == "False", r.stderr  # the parent never turned site on
+
+
 @pytest.mark.parametrize("targets", [["wgsl"], None])
 def test_glslang_parses_each_stage_once_per_compile(monkeypatch, targets):
     """One glslang parse per stage of the source (the hub), whatever the targets; the descriptors do

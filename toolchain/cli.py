@@ -10,6 +10,8 @@ import argparse
 import importlib
 import sys
 
+from .site_packages import ensure_site  # noqa: F401 - also `toolchain.cli.ensure_site` for the commands
+
 ORDER = ["compile", "check_wgsl", "validate", "matrix", "precision", "build"]
 
 
@@ -55,20 +57,6 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     for name in [only] if only else _command_names():
         importlib.import_module(f"{__package__}.commands.{name}").register(sub)
     return parser
-
-
-_site_done = False
-
-
-def ensure_site() -> None:
-    """The `prism` launcher starts Python without `site` (-S) so that a compile answered by the warm
-    server pays no site-packages start-up; everything else turns site-packages on here first."""
-    global _site_done
-    if sys.flags.no_site and not _site_done:
-        import site
-
-        site.main()
-        _site_done = True
 
 
 def main(argv: list[str] | None = None) -> int:

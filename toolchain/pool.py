@@ -33,12 +33,15 @@ class JobResult:
 
 class Crumb:
     """Shared memory through which a worker tells its parent which library call it is in, where in
-    the source, and since when (`enter`, `leave` in the worker; `read` in the parent)."""
+    the source, and since when (`enter`, `leave` in the worker; `read` in the parent). An anonymous
+    shared mapping made before the fork (no ctypes, no multiprocessing.sharedctypes): a NUL-ended record."""
 
     SIZE = 1024
 
-    def __init__(self, ctx):
-        self.buf = ctx.Array("c", self.SIZE, lock=False)
+    def __init__(self, ctx=None):
+        import mmap
+
+        self.buf = mmap.mmap(-1, self.SIZE)  # MAP_SHARED | MAP_ANONYMOUS: the forked worker writes, the parent reads
 
     def enter(self, library: str, where: tuple[str, int, str], running: bool = True) -> None:
         """Record a call into `library` (`running`: it starts now; False: it returned, the name stays
@@ -47,15 +50,17 @@ class Crumb:
         t0 = repr(time.monotonic()) if running else "0"
         data = "\x1f".join([library, file, str(line), desc, t0]).encode()
         if len(data) >= self.SIZE:
-            data = "\x1f".join([library, "", "0", "", t0]).encode()
-        self.buf.value = data
+            data = "\x1f".join([library, "", "0", "", t0]).encode()[:self.SIZE - 1]
+        self.buf[:len(data) + 1] = data + b"\0"
 
     def clear(self) -> None:
-        self.buf.value = b""
+        self.buf[:1] = b"\0"
 
     def read(self) -> tuple[str, str, int, str, float] | None:
         """(library, file, line, description, start time) of the call in progress, or None."""
-        parts = bytes(self.buf.value).decode("utf-8", "replace").split("\x1f")
+        raw = self.buf[:self.SIZE]
+        end = raw.find(b"\0")
+        parts = (raw if end < 0 else raw[:end]).decode("utf-8", "replace").split("\x1f")
         if len(parts) != 5 or not parts[0]:
             return None
         try:

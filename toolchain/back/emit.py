@@ -46,4 +46,7 @@ def emitter(name: str) -> ModuleType:
     except ModuleNotFoundError as exc:
         if exc.name != f"{__package__}.{name}":
             raise
+    from ..site_packages import ensure_site
+
+    ensure_site()  # (the launcher starts Python without site-packages, where such a module may live)
     return importlib.import_module(name)

@@ -263,9 +263,6 @@ def run(args: argparse.Namespace) -> int:
                                      "codegen": codegen, "single_file": bool(single), "cwd": os.getcwd(),
                                      "umask": daemon.current_umask(), "cache": cached}) if use_daemon else None
     if answer is None:  # no warm server: compile here (isolated), then leave one for the next call
-        from ..cli import ensure_site
-
-        ensure_site()  # an emitter may be a module installed outside Prism
         from ..build_one import compile_to_dir, compile_to_file
         from ..options import CompileOptions
 

@@ -76,12 +76,6 @@ def program_stem(path: str) -> str:
     return stem
 
 
-def is_annotated(text: str) -> bool:
-    """Whether a `.glsl` file uses Prism's / sokol-shdc's annotations (then it is not GL-style)."""
-    # any sokol/Prism tag at a line start (a file of only `@include`s is annotated too); GLSL has no `@`
-    return re.search(r"^[ \t]*(?:#[ \t]*pragma[ \t]+(?:sokol|prism)[ \t]+)?@[A-Za-z_]", text, re.M) is not None
-
-
 def partners(path: str) -> list[str]:
     """The other stages of `path`'s program found beside it by stem (`lit.vs` -> `lit.fs`, `lit.gs`)."""
     d = os.path.dirname(path) or "."

@@ -11,10 +11,10 @@ stage), `.vert`/`.frag`/`.comp` (Vulkan GLSL stage files; a list of paths makes 
 from __future__ import annotations
 
 import os
+import re
 
 from ..errors import error
 from .annotated import load_annotated
-from .glstyle import GL_ONLY_EXTENSIONS, is_annotated, is_gl_style, load_glstyle
 from .reading import STDIN, clip, read_utf8
 from .model import PipelineLine, ProgramSource, SourceUnit, StageSource
 from .spirv_input import is_spirv_path, load_spirv
@@ -25,6 +25,21 @@ __all__ = [
     "load_source", "load_annotated", "load_glstyle", "load_stage_files", "load_stage_file", "load_wgsl",
     "SourceUnit", "ProgramSource", "StageSource", "PipelineLine",
 ]
+_ANNOTATION = re.compile(r"^[ \t]*(?:#[ \t]*pragma[ \t]+(?:sokol|prism)[ \t]+)?@[A-Za-z_]", re.M)
+
+
+def __getattr__(name: str):
+    if name == "load_glstyle":  # the GL-style reader loads when a GL-style source needs it
+        from .glstyle import load_glstyle
+
+        return load_glstyle
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def is_annotated(text: str) -> bool:
+    """Whether a `.glsl` file uses Prism's / sokol-shdc's annotations (then it is not GL-style)."""
+    # any sokol/Prism tag at a line start (a file of only `@include`s is annotated too); GLSL has no `@`
+    return _ANNOTATION.search(text) is not None
 
 
 def load_source(path, *, include_dirs=(), defines={},  # noqa: B006 - never mutated
@@ -54,21 +69,25 @@ def load_source(path, *, include_dirs=(), defines={},  # noqa: B006 - never muta
     if isinstance(path, (list, tuple)):
         if len(path) == 1:
             path = path[0]
-        elif any(is_gl_style(str(p)) for p in path):
-            return load_glstyle(path, include_dirs)
         else:
+            from .glstyle import is_gl_style, load_glstyle
+
+            if any(is_gl_style(str(p)) for p in path):
+                return load_glstyle(path, include_dirs)
             return load_stage_files(path, include_dirs)
     p = str(path)
     ext = os.path.splitext(p)[1].lower()
+    if ext == ".glsl" and (not os.path.isfile(p) or is_annotated(read_utf8(p))):
+        return load_annotated(p, include_dirs=include_dirs, defines=defines,
+                              allow_include_outside=allow_include_outside)
+    if ext == ".wgsl":
+        return load_wgsl(p)
+    from .glstyle import GL_ONLY_EXTENSIONS, is_gl_style, load_glstyle  # (its scanner: not for annotated GLSL)
+
     if ext == ".glsl":
-        if not os.path.isfile(p) or is_annotated(read_utf8(p)):
-            return load_annotated(p, include_dirs=include_dirs, defines=defines,
-                                  allow_include_outside=allow_include_outside)
         return load_glstyle([p], include_dirs)
     if ext in GL_ONLY_EXTENSIONS or (ext in STAGE_EXTENSIONS and is_gl_style(p)):
         return load_glstyle([p], include_dirs)
     if ext in STAGE_EXTENSIONS:
         return load_stage_files([p], include_dirs)
-    if ext == ".wgsl":
-        return load_wgsl(p)
     raise error(p, 0, 0, f"unknown source file extension '{clip(ext)}' (expected .glsl, .vert, .frag, .comp, .geom, .vs, .fs, .gs, .vsh, .fsh, .wgsl or .spv; -S STAGE for a stage file of another suffix)")
