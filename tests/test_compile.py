@@ -482,3 +482,34 @@ def test_a_deferred_check_leaves_the_hlsl_reparse_to_the_checker(monkeypatch):
     calls.clear()
     compile_source([str(CUBE)], CompileOptions(targets=["hlsl5"], defer_glsl_checks=True))
     assert calls == []
+
+
+def test_the_tables_warmed_ahead_are_the_stages_the_source_has(tmp_path, monkeypatch):
+    """A one-shot compile builds glslang's tables ahead for the stages the source has (a glslang that
+    builds a dialect's tables per stage then finds them built), each (dialect, stage) once a process."""
+    from toolchain import _native_loader
+    from toolchain.build_one import hub_stages
+
+    (tmp_path / "a.vert").write_text("#version 450\nvoid main() {}\n")
+    (tmp_path / "only_fs.glsl").write_text("@fs fs\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n@end\n")
+    (tmp_path / "plain.glsl").write_text("#version 330 core\nvoid main() {}\n")
+    assert hub_stages([str(CUBE)]) == ("vertex", "fragment")
+    assert hub_stages([str(tmp_path / "a.vert"), str(tmp_path / "b.frag")]) == ("vertex", "fragment")
+    assert hub_stages([str(tmp_path / "only_fs.glsl")]) == ("fragment",)
+    assert hub_stages([str(tmp_path / "plain.glsl")]) == ("vertex",)  # nothing says: vertex
+    assert hub_stages([str(tmp_path / "missing.glsl")]) == ("vertex",)
+    raw = _native_loader.native()._module
+    calls = []
+    for name in ("glsl_to_spirv", "glsl_check", "hlsl_to_spirv"):
+        real = getattr(raw, name)
+        monkeypatch.setattr(raw, name, lambda src, stage, *a, _r=real, _n=name: calls.append((_n, stage)) or _r(src, stage, *a))
+    monkeypatch.setattr(_native_loader, "_warmed", set())
+    for _ in range(2):
+        for stage in ("vertex", "fragment"):
+            _native_loader.warm_glslang(450, vulkan=True, stage=stage)
+            _native_loader.warm_glslang(300, True, stage=stage)
+            _native_loader.warm_glslang(hlsl=True, stage=stage)
+    assert sorted(calls) == sorted((n, s) for n in ("glsl_to_spirv", "glsl_check", "hlsl_to_spirv")
+                                   for s in ("vertex", "fragment"))
+    with pytest.raises(ValueError):
+        _native_loader.warm_glslang(450, vulkan=True, stage="compute")

@@ -78,30 +78,37 @@ class _Tracked:
         return call
 
 
-_warmed: set[tuple[str, int, bool]] = set()
+_warmed: set[tuple[str, int, bool, str]] = set()
 _HLSL_WARM = "float4 main() : SV_Position { return float4(0, 0, 0, 1); }\n"
+_HLSL_WARM_FRAGMENT = "float4 main() : SV_Target { return float4(0, 0, 0, 1); }\n"
+WARM_STAGES = ("vertex", "fragment")  # the stages a trivial `void main() {}` warms
 
 
-def warm_glslang(version: int = 450, es: bool = False, vulkan: bool = False, hlsl: bool = False) -> None:
+def warm_glslang(version: int = 450, es: bool = False, vulkan: bool = False, hlsl: bool = False,
+                 stage: str = "vertex") -> None:
     """Build glslang's built-in symbol table of one dialect now, at most once per process (glslang keeps
     it for the process: the first parse of a dialect costs ~10-100 ms, later ones nothing; a fork
     inherits it). `vulkan`: the Vulkan-rules table of the hub (`glsl_to_spirv`); `hlsl`: the HLSL front
     end's table (`hlsl_to_spirv`, the HLSL targets' re-parse); else the GL/ES one of the GLSL re-parse
-    (`glsl_check`). The call is a fixed trivial source, so it goes to the raw module without a
-    breadcrumb: it may run on a thread beside a tracked call without hiding that call's budget."""
+    (`glsl_check`). `stage` (one of WARM_STAGES): a glslang that builds a dialect's tables per stage on
+    that stage's first parse builds that stage's (one that builds them all at once: the rest costs
+    nothing). The call is a fixed trivial source, so it goes to the raw module without a breadcrumb: it
+    may run on a thread beside a tracked call without hiding that call's budget."""
+    if stage not in WARM_STAGES:
+        raise ValueError(f"warm_glslang: stage {stage!r} is not one of {', '.join(WARM_STAGES)}")
     kind = "hlsl" if hlsl else "vulkan" if vulkan else "gl"
-    key = (kind, 0 if hlsl else int(version), bool(es) and not hlsl)
+    key = (kind, 0 if hlsl else int(version), bool(es) and not hlsl, stage)
     if key in _warmed:
         return
     _warmed.add(key)
     raw = native()._module
     src = f"#version {key[1]}{' es' if key[2] else ''}\nvoid main() {{}}\n"
     if hlsl:
-        raw.hlsl_to_spirv(_HLSL_WARM, "vertex")
+        raw.hlsl_to_spirv(_HLSL_WARM if stage == "vertex" else _HLSL_WARM_FRAGMENT, stage)
     elif vulkan:
-        raw.glsl_to_spirv(src, "vertex")
+        raw.glsl_to_spirv(src, stage)
     else:
-        raw.glsl_check(src, "vertex")
+        raw.glsl_check(src, stage)
 
 
 @lru_cache(maxsize=1)

@@ -46,24 +46,61 @@ def hub_dialect(sources: list[str]) -> int | None:
 
 
 _STAGE_FILES = (".vert", ".frag", ".comp", ".geom")
+_STAGE_OF_FILE = {".vert": "vertex", ".vs": "vertex", ".vsh": "vertex",
+                  ".frag": "fragment", ".fs": "fragment", ".fsh": "fragment"}
+_ANNOTATED_STAGE = re.compile(rb"^[ \t]*(?:#[ \t]*pragma[ \t]+(?:sokol|prism)[ \t]+)?@(vs|fs)\b", re.M)
+
+
+def hub_stages(sources: list[str]) -> tuple[str, ...]:
+    """The stages of `sources` whose glslang tables are worth building ahead (a guess: the vertex and
+    fragment stages a stage file's suffix or an annotated source's @vs/@fs blocks name; vertex when
+    nothing says). A glslang that builds a dialect's tables per stage builds them on that stage's first
+    parse; a wrong guess costs only a table built for nothing."""
+    found = {_STAGE_OF_FILE[ext] for ext in (os.path.splitext(s)[1].lower() for s in sources) if ext in _STAGE_OF_FILE}
+    if not found and sources and sources[0].lower().endswith(".glsl"):
+        try:  # (a regular file only, as hub_dialect reads it)
+            fd = os.open(sources[0], os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+        except (OSError, ValueError):
+            fd = None
+        if fd is not None:
+            try:
+                if stat.S_ISREG(os.fstat(fd).st_mode):
+                    tags = {m.group(1) for m in _ANNOTATED_STAGE.finditer(os.read(fd, 1 << 16))}
+                    found = {{b"vs": "vertex", b"fs": "fragment"}[t] for t in tags}
+            except OSError:
+                pass
+            finally:
+                os.close(fd)
+    return tuple(st for st in ("vertex", "fragment") if st in found) or ("vertex",)
 
 
 def isolated_compile_job(sources: list[str], options) -> object:
     """`compile_job` in a fresh worker: glslang builds the hub's built-in table on a thread (the GIL
-    released) while Python imports the compiler, so the two overlap."""
+    released) while Python imports the compiler, so the two overlap. The imports wait until the thread
+    has loaded the native core and is about to enter glslang (else it waits for the GIL behind them)."""
     import threading
 
     version = hub_dialect(sources)
     if version is not None:
-        from ._native_loader import warm_glslang
+        from ._native_loader import native, warm_glslang
+
+        entering = threading.Event()
+
+        stages = hub_stages(sources)
 
         def warm() -> None:
             try:
-                warm_glslang(version, vulkan=True)
+                native()
+                entering.set()
+                for stage in stages:
+                    warm_glslang(version, vulkan=True, stage=stage)
             except BaseException:  # noqa: BLE001 - only a head start: the compile itself reports any failure
                 pass
+            finally:
+                entering.set()
 
         threading.Thread(target=warm, daemon=True).start()
+        entering.wait()
     return compile_job(sources, options)
 
 
@@ -78,7 +115,7 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False):
     from .pool import run_jobs
 
     # The GLSL re-parse runs in a second process, warmed while the compile worker runs.
-    checker = Checker(targets_mod.resolve(options.targets))
+    checker = Checker(targets_mod.resolve(options.targets), stages=hub_stages(sources))
     try:
         deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
         result = next(run_jobs(isolated_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,

@@ -18,7 +18,7 @@ from ..errors import Diagnostic, PrismError, error
 GL_EMITTER, HLSL_EMITTER = "spirv_cross_glsl", "spirv_cross_hlsl"
 
 
-def _checker(conn, dialects: list[tuple[int, bool]], hlsl: bool, parent: int) -> None:
+def _checker(conn, dialects: list[tuple[int, bool]], hlsl: bool, stages: tuple[str, ...], parent: int) -> None:
     import faulthandler
 
     from ..pool import harden_worker
@@ -28,10 +28,11 @@ def _checker(conn, dialects: list[tuple[int, bool]], hlsl: bool, parent: int) ->
     from .._native_loader import native, warm_glslang
 
     n = native()
-    for version, es in dialects:  # warm: build each dialect's built-in symbol table now
-        warm_glslang(version, es)
-    if hlsl:
-        warm_glslang(hlsl=True)
+    for stage in stages:  # warm: build each dialect's built-in symbol tables now
+        for version, es in dialects:
+            warm_glslang(version, es, stage=stage)
+        if hlsl:
+            warm_glslang(hlsl=True, stage=stage)
     try:
         items = conn.recv()
     except EOFError:
@@ -51,9 +52,10 @@ def _reparse(n, emitter: str, code: str, stage: str, entry: str) -> str | None:
 
 
 class Checker:
-    """A forked checker process for the GLSL dialects and HLSL of `targets` (Target profiles)."""
+    """A forked checker process for the GLSL dialects and HLSL of `targets` (Target profiles); it builds
+    their glslang tables for `stages` (of `toolchain._native_loader.WARM_STAGES`) ahead."""
 
-    def __init__(self, targets):
+    def __init__(self, targets, stages: tuple[str, ...] = ("vertex",)):
         gl = [t for t in targets if t.emitter == GL_EMITTER]
         if gl:  # (the emitter's module only when a GL target is asked for)
             from . import spirv_cross_glsl
@@ -68,7 +70,7 @@ class Checker:
         if self.emitters:
             ctx = mp.get_context("fork")
             self.conn, child = ctx.Pipe()
-            self.proc = ctx.Process(target=_checker, args=(child, self.dialects, self.hlsl, os.getpid()), daemon=True)
+            self.proc = ctx.Process(target=_checker, args=(child, self.dialects, self.hlsl, tuple(stages), os.getpid()), daemon=True)
             self.proc.start()
             child.close()
 
