@@ -513,3 +513,23 @@ def test_the_tables_warmed_ahead_are_the_stages_the_source_has(tmp_path, monkeyp
                                    for s in ("vertex", "fragment"))
     with pytest.raises(ValueError):
         _native_loader.warm_glslang(450, vulkan=True, stage="compute")
+
+
+def test_the_checks_beside_the_reparse_run_on_the_worker_s_bundle_and_raise_after_it():
+    """A one-shot compile runs the MSL clang check (here a stand-in) while the checker process re-parses:
+    it sees the worker's bundle, and its error reaches the caller."""
+    from toolchain.build_one import compile_bundle
+    from toolchain.errors import PrismError, error
+    from toolchain.options import CompileOptions
+
+    seen = []
+    bundle = compile_bundle([str(CUBE)], CompileOptions(targets=["msl", "glsl330"]), isolate=True,
+                            beside_check=lambda b: seen.append(sorted(b.programs["cube"].outputs)))
+    assert seen == [["glsl330", "msl"]] and sorted(bundle.programs["cube"].outputs) == ["glsl330", "msl"]
+
+    def reject(b):
+        raise error(str(CUBE), 3, 1, "stand-in for clang rejecting the MSL")
+
+    with pytest.raises(PrismError) as ei:
+        compile_bundle([str(CUBE)], CompileOptions(targets=["msl", "glsl330"]), isolate=True, beside_check=reject)
+    assert ei.value.diagnostics[0].message == "stand-in for clang rejecting the MSL"

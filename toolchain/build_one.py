@@ -104,26 +104,42 @@ def isolated_compile_job(sources: list[str], options) -> object:
     return compile_job(sources, options)
 
 
-def compile_bundle(sources: list[str], options, *, isolate: bool = False):
-    """Compile (in a worker process when `isolate`) and return the Bundle."""
+def compile_bundle(sources: list[str], options, *, isolate: bool = False, beside_check=None):
+    """Compile (in a worker process when `isolate`) and return the Bundle. `beside_check(bundle)`: more
+    checks of the outputs (the MSL clang check), run while the checker process re-parses the GLSL/HLSL
+    outputs; a re-parse error comes first, as it would in line."""
     if not isolate:
-        return compile_job(list(sources), options)
+        bundle = compile_job(list(sources), options)
+        if beside_check is not None:
+            beside_check(bundle)
+        return bundle
     import dataclasses
 
     from . import targets as targets_mod
     from .back.glsl_check import Checker
     from .pool import run_jobs
 
-    # The GLSL re-parse runs in a second process, warmed while the compile worker runs.
+    # The GLSL/HLSL re-parse runs in a second process, its tables built while the compile worker runs.
     checker = Checker(targets_mod.resolve(options.targets), stages=hub_stages(sources))
+    deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
+    jobs = run_jobs(isolated_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
+                    describe=lambda key: ", ".join(key))
     try:
-        deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
-        result = next(run_jobs(isolated_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
-                               describe=lambda key: ", ".join(key)))
+        result = next(jobs)
         if result.status == "ok":
-            checker.check(result.value, sources[0])
+            checker.send(result.value)
+            beside = None
+            if beside_check is not None:
+                try:
+                    beside_check(result.value)
+                except PrismError as exc:
+                    beside = exc
+            checker.answer(result.value, sources[0])
+            if beside is not None:
+                raise beside
     finally:
         checker.close()
+        jobs.close()  # (the worker has exited by now: it was told it had no further job with its one job)
     if result.status == "ok":
         return result.value
     if result.status == "error":
@@ -280,12 +296,14 @@ def checked_bundle(sources: list[str], options, *, isolate: bool = False):
 
     from . import targets as targets_mod
 
-    def one(opts):
-        bundle = compile_bundle(sources, opts, isolate=isolate)
-        if getattr(opts, "msl_check", False) and any("msl" in p.outputs for p in bundle.programs.values()):
+    def msl_check(bundle) -> None:
+        if any("msl" in p.outputs for p in bundle.programs.values()):
             from .back.msl.check import check_bundle
             check_bundle(bundle)
-        return bundle
+
+    def one(opts):
+        return compile_bundle(sources, opts, isolate=isolate,
+                              beside_check=msl_check if getattr(opts, "msl_check", False) else None)
 
     try:
         return one(options)

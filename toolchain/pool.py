@@ -187,6 +187,11 @@ def run_jobs(fn: Callable, jobs: Iterable[tuple[Any, tuple]], workers: int | Non
             w.conn.send(w.job)
         else:
             w.job = None
+        if not pending:  # no job is left for it: it exits once it has answered (its exit overlaps what follows)
+            try:
+                w.conn.send(None)
+            except (BrokenPipeError, OSError):
+                pass
 
     def replace(w: _Worker) -> None:
         idx = pool.index(w)

@@ -76,6 +76,11 @@ class Checker:
 
     def check(self, bundle, source: str) -> None:
         """Re-parse every GLSL and HLSL output of `bundle`; raise the same error the in-line check would."""
+        self.send(bundle)
+        self.answer(bundle, source)
+
+    def send(self, bundle) -> None:
+        """Start the re-parse of `bundle`'s GLSL and HLSL outputs (`answer` waits for it)."""
         if self.proc is None:
             return
         items = [((prog, t, stage), self.emitters[t], out.code, stage, out.entry)
@@ -83,6 +88,11 @@ class Checker:
                  if t in self.emitters for stage, out in stages.items()]
         self.conn.send(items)
         self.sent = True
+
+    def answer(self, bundle, source: str) -> None:
+        """Wait for the re-parse `send` started; raise the same error the in-line check would."""
+        if self.proc is None:
+            return
         ready = wait([self.conn, self.proc.sentinel])
         if self.conn not in ready and not self.conn.poll():
             raise PrismError(Diagnostic(source, 0, 0, f"internal error in glslang while checking the GLSL/HLSL "
