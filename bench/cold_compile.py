@@ -91,10 +91,17 @@ for name in ("compile_bundle", "write_files"):
     def wrapped(*a, _real=real, _name=name, **k):
         log(f"{_name} starts"); r = _real(*a, **k); log(f"{_name} ends"); return r
     setattr(bo, name, wrapped)
-real_check = gc.Checker.check
-def check(self, *a, **k):
-    log("outputs sent to the checker"); r = real_check(self, *a, **k); log("checker answered"); return r
-gc.Checker.check = check
+real_send, real_answer = gc.Checker.send, gc.Checker.answer
+def send(self, *a, **k):
+    r = real_send(self, *a, **k); log("outputs sent to the checker"); return r
+def answer(self, *a, **k):
+    r = real_answer(self, *a, **k); log("checker answered"); return r
+gc.Checker.send, gc.Checker.answer = send, answer
+import toolchain.back.msl.check as mc
+real_msl = mc.check_bundle
+def msl(*a, **k):
+    log("MSL check starts"); r = real_msl(*a, **k); log("MSL check ends"); return r
+mc.check_bundle = msl
 from toolchain.cli import main
 sys.argv = ["prism"] + sys.argv[2:]
 rc = main()

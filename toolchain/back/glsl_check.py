@@ -38,6 +38,7 @@ def _checker(conn, dialects: list[tuple[int, bool]], hlsl: bool, stages: tuple[s
     except EOFError:
         return
     conn.send([(key, _reparse(n, emitter, code, stage, entry)) for key, emitter, code, stage, entry in items])
+    os._exit(0)  # nothing is left to do or flush: exit now, while `prism compile` writes its outputs
 
 
 def _reparse(n, emitter: str, code: str, stage: str, entry: str) -> str | None:
@@ -66,7 +67,7 @@ class Checker:
         self.hlsl = any(t.emitter == HLSL_EMITTER for t in targets)
         self.emitters = {t.name: t.emitter for t in targets if t.emitter in (GL_EMITTER, HLSL_EMITTER)}
         self.proc = None
-        self.sent = False
+        self.sent = self.answered = False
         if self.emitters:
             ctx = mp.get_context("fork")
             self.conn, child = ctx.Pipe()
@@ -97,7 +98,9 @@ class Checker:
         if self.conn not in ready and not self.conn.poll():
             raise PrismError(Diagnostic(source, 0, 0, f"internal error in glslang while checking the GLSL/HLSL "
                                                       f"outputs of {source} (checker exited with {self.proc.exitcode})"))
-        for (prog, t, stage), problem in self.conn.recv():
+        answers = self.conn.recv()
+        self.answered = True
+        for (prog, t, stage), problem in answers:
             if problem:
                 st = bundle.unit.program(prog).stages[stage] if bundle.unit else None
                 file, line = (st.file, st.origin(1)[1]) if st else (source, 0)
@@ -117,6 +120,8 @@ class Checker:
             self.conn.close()
             if not self.sent:  # it waits for items on a pipe whose other end it inherited itself: no EOF comes
                 self.proc.kill()
+            if self.answered:  # it is exiting: reaped without a wait (multiprocessing's next start, or at exit)
+                return
             self.proc.join(timeout=2)
             if self.proc.is_alive():
                 self.proc.kill()
