@@ -424,3 +424,112 @@ def test_parallel_glsl_checker_reports_what_the_inline_check_would():
         checker.close()
     d = ei.value.diagnostics[0]
     assert d.file.endswith("cube.glsl") and "glslang rejected the emitted essl300 fragment code" in d.message
+
+
+def test_parallel_checker_reparses_hlsl_as_the_inline_check_would():
+    """The checker process also re-parses HLSL outputs (glslang's HLSL front end), with the emitter's words."""
+    from toolchain import targets as targets_mod
+    from toolchain._native_loader import native
+    from toolchain.back.glsl_check import Checker
+    from toolchain.back.spirv_cross_hlsl import rejected
+    from toolchain.errors import PrismError
+    from toolchain.hub.lines import first_line
+
+    deferred = toolchain.compile(str(CUBE), targets=["hlsl5", "glsl330"])
+    checker = Checker(targets_mod.resolve(["hlsl5", "glsl330"]))
+    assert checker.hlsl and checker.dialects == [(330, False)]
+    try:
+        checker.check(deferred, str(CUBE))  # the real outputs pass
+    finally:
+        checker.close()
+    out = deferred.programs["cube"].outputs["hlsl5"]["vertex"]
+    out.code += "\nthis is not hlsl;\n"
+    with pytest.raises(native().NativeError) as inline:
+        native().hlsl_to_spirv(out.code, "vertex", out.entry)
+    checker = Checker(targets_mod.resolve(["hlsl5"]))
+    assert checker.hlsl and checker.dialects == []
+    try:
+        with pytest.raises(PrismError) as ei:
+            checker.check(deferred, str(CUBE))
+    finally:
+        checker.close()
+    d = ei.value.diagnostics[0]
+    st = deferred.unit.program("cube").stages["vertex"]
+    assert (d.file, d.line) == (st.file, first_line(st))
+    assert d.message == f"target hlsl5 (vertex): {rejected('hlsl5', 'vertex', str(inline.value))}"
+    last = len(out.code.splitlines())  # glslang's complaint is at the appended line
+    assert f"glslang's HLSL front end rejected the emitted hlsl5 vertex code: {last}:1: " in d.message
+
+
+def test_a_deferred_check_leaves_the_hlsl_reparse_to_the_checker(monkeypatch):
+    """With `defer_glsl_checks` (a one-shot compile with its checker process) the HLSL emitter does not
+    re-parse its output itself; without it, it re-parses every stage."""
+    import toolchain.back.spirv_cross_hlsl as H
+    from toolchain.compiler import compile_source
+    from toolchain.options import CompileOptions
+
+    real, calls = H.native(), []
+
+    class Counting:
+        def __getattr__(self, name):
+            if name == "hlsl_to_spirv":
+                return lambda *a, **k: calls.append(a[1]) or real.hlsl_to_spirv(*a, **k)
+            return getattr(real, name)
+
+    monkeypatch.setattr(H, "native", lambda: Counting())
+    compile_source([str(CUBE)], CompileOptions(targets=["hlsl5"]))
+    assert sorted(calls) == ["fragment", "vertex"]
+    calls.clear()
+    compile_source([str(CUBE)], CompileOptions(targets=["hlsl5"], defer_glsl_checks=True))
+    assert calls == []
+
+
+def test_the_tables_warmed_ahead_are_the_stages_the_source_has(tmp_path, monkeypatch):
+    """A one-shot compile builds glslang's tables ahead for the stages the source has (a glslang that
+    builds a dialect's tables per stage then finds them built), each (dialect, stage) once a process."""
+    from toolchain import _native_loader
+    from toolchain.build_one import hub_stages
+
+    (tmp_path / "a.vert").write_text("#version 450\nvoid main() {}\n")
+    (tmp_path / "only_fs.glsl").write_text("@fs fs\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n@end\n")
+    (tmp_path / "plain.glsl").write_text("#version 330 core\nvoid main() {}\n")
+    assert hub_stages([str(CUBE)]) == ("vertex", "fragment")
+    assert hub_stages([str(tmp_path / "a.vert"), str(tmp_path / "b.frag")]) == ("vertex", "fragment")
+    assert hub_stages([str(tmp_path / "only_fs.glsl")]) == ("fragment",)
+    assert hub_stages([str(tmp_path / "plain.glsl")]) == ("vertex",)  # nothing says: vertex
+    assert hub_stages([str(tmp_path / "missing.glsl")]) == ("vertex",)
+    raw = _native_loader.native()._module
+    calls = []
+    for name in ("glsl_to_spirv", "glsl_check", "hlsl_to_spirv"):
+        real = getattr(raw, name)
+        monkeypatch.setattr(raw, name, lambda src, stage, *a, _r=real, _n=name: calls.append((_n, stage)) or _r(src, stage, *a))
+    monkeypatch.setattr(_native_loader, "_warmed", set())
+    for _ in range(2):
+        for stage in ("vertex", "fragment"):
+            _native_loader.warm_glslang(450, vulkan=True, stage=stage)
+            _native_loader.warm_glslang(300, True, stage=stage)
+            _native_loader.warm_glslang(hlsl=True, stage=stage)
+    assert sorted(calls) == sorted((n, s) for n in ("glsl_to_spirv", "glsl_check", "hlsl_to_spirv")
+                                   for s in ("vertex", "fragment"))
+    with pytest.raises(ValueError):
+        _native_loader.warm_glslang(450, vulkan=True, stage="compute")
+
+
+def test_the_checks_beside_the_reparse_run_on_the_worker_s_bundle_and_raise_after_it():
+    """A one-shot compile runs the MSL clang check (here a stand-in) while the checker process re-parses:
+    it sees the worker's bundle, and its error reaches the caller."""
+    from toolchain.build_one import compile_bundle
+    from toolchain.errors import PrismError, error
+    from toolchain.options import CompileOptions
+
+    seen = []
+    bundle = compile_bundle([str(CUBE)], CompileOptions(targets=["msl", "glsl330"]), isolate=True,
+                            beside_check=lambda b: seen.append(sorted(b.programs["cube"].outputs)))
+    assert seen == [["glsl330", "msl"]] and sorted(bundle.programs["cube"].outputs) == ["glsl330", "msl"]
+
+    def reject(b):
+        raise error(str(CUBE), 3, 1, "stand-in for clang rejecting the MSL")
+
+    with pytest.raises(PrismError) as ei:
+        compile_bundle([str(CUBE)], CompileOptions(targets=["msl", "glsl330"]), isolate=True, beside_check=reject)
+    assert ei.value.diagnostics[0].message == "stand-in for clang rejecting the MSL"

@@ -46,47 +46,100 @@ def hub_dialect(sources: list[str]) -> int | None:
 
 
 _STAGE_FILES = (".vert", ".frag", ".comp", ".geom")
+_STAGE_OF_FILE = {".vert": "vertex", ".vs": "vertex", ".vsh": "vertex",
+                  ".frag": "fragment", ".fs": "fragment", ".fsh": "fragment"}
+_ANNOTATED_STAGE = re.compile(rb"^[ \t]*(?:#[ \t]*pragma[ \t]+(?:sokol|prism)[ \t]+)?@(vs|fs)\b", re.M)
+
+
+def hub_stages(sources: list[str]) -> tuple[str, ...]:
+    """The stages of `sources` whose glslang tables are worth building ahead (a guess: the vertex and
+    fragment stages a stage file's suffix or an annotated source's @vs/@fs blocks name; vertex when
+    nothing says). A glslang that builds a dialect's tables per stage builds them on that stage's first
+    parse; a wrong guess costs only a table built for nothing."""
+    found = {_STAGE_OF_FILE[ext] for ext in (os.path.splitext(s)[1].lower() for s in sources) if ext in _STAGE_OF_FILE}
+    if not found and sources and sources[0].lower().endswith(".glsl"):
+        try:  # (a regular file only, as hub_dialect reads it)
+            fd = os.open(sources[0], os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+        except (OSError, ValueError):
+            fd = None
+        if fd is not None:
+            try:
+                if stat.S_ISREG(os.fstat(fd).st_mode):
+                    tags = {m.group(1) for m in _ANNOTATED_STAGE.finditer(os.read(fd, 1 << 16))}
+                    found = {{b"vs": "vertex", b"fs": "fragment"}[t] for t in tags}
+            except OSError:
+                pass
+            finally:
+                os.close(fd)
+    return tuple(st for st in ("vertex", "fragment") if st in found) or ("vertex",)
 
 
 def isolated_compile_job(sources: list[str], options) -> object:
     """`compile_job` in a fresh worker: glslang builds the hub's built-in table on a thread (the GIL
-    released) while Python imports the compiler, so the two overlap."""
+    released) while Python imports the compiler, so the two overlap. The imports wait until the thread
+    has loaded the native core and is about to enter glslang (else it waits for the GIL behind them)."""
     import threading
 
     version = hub_dialect(sources)
     if version is not None:
-        from ._native_loader import warm_glslang
+        from ._native_loader import native, warm_glslang
+
+        entering = threading.Event()
+
+        stages = hub_stages(sources)
 
         def warm() -> None:
             try:
-                warm_glslang(version, vulkan=True)
+                native()
+                entering.set()
+                for stage in stages:
+                    warm_glslang(version, vulkan=True, stage=stage)
             except BaseException:  # noqa: BLE001 - only a head start: the compile itself reports any failure
                 pass
+            finally:
+                entering.set()
 
         threading.Thread(target=warm, daemon=True).start()
+        entering.wait()
     return compile_job(sources, options)
 
 
-def compile_bundle(sources: list[str], options, *, isolate: bool = False):
-    """Compile (in a worker process when `isolate`) and return the Bundle."""
+def compile_bundle(sources: list[str], options, *, isolate: bool = False, beside_check=None):
+    """Compile (in a worker process when `isolate`) and return the Bundle. `beside_check(bundle)`: more
+    checks of the outputs (the MSL clang check), run while the checker process re-parses the GLSL/HLSL
+    outputs; a re-parse error comes first, as it would in line."""
     if not isolate:
-        return compile_job(list(sources), options)
+        bundle = compile_job(list(sources), options)
+        if beside_check is not None:
+            beside_check(bundle)
+        return bundle
     import dataclasses
 
     from . import targets as targets_mod
     from .back.glsl_check import Checker
     from .pool import run_jobs
 
-    # The GLSL re-parse runs in a second process, warmed while the compile worker runs.
-    checker = Checker(targets_mod.resolve(options.targets))
+    # The GLSL/HLSL re-parse runs in a second process, its tables built while the compile worker runs.
+    checker = Checker(targets_mod.resolve(options.targets), stages=hub_stages(sources))
+    deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
+    jobs = run_jobs(isolated_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
+                    describe=lambda key: ", ".join(key))
     try:
-        deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
-        result = next(run_jobs(isolated_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
-                               describe=lambda key: ", ".join(key)))
+        result = next(jobs)
         if result.status == "ok":
-            checker.check(result.value, sources[0])
+            checker.send(result.value)
+            beside = None
+            if beside_check is not None:
+                try:
+                    beside_check(result.value)
+                except PrismError as exc:
+                    beside = exc
+            checker.answer(result.value, sources[0])
+            if beside is not None:
+                raise beside
     finally:
         checker.close()
+        jobs.close()  # (the worker has exited by now: it was told it had no further job with its one job)
     if result.status == "ok":
         return result.value
     if result.status == "error":
@@ -243,12 +296,14 @@ def checked_bundle(sources: list[str], options, *, isolate: bool = False):
 
     from . import targets as targets_mod
 
-    def one(opts):
-        bundle = compile_bundle(sources, opts, isolate=isolate)
-        if getattr(opts, "msl_check", False) and any("msl" in p.outputs for p in bundle.programs.values()):
+    def msl_check(bundle) -> None:
+        if any("msl" in p.outputs for p in bundle.programs.values()):
             from .back.msl.check import check_bundle
             check_bundle(bundle)
-        return bundle
+
+    def one(opts):
+        return compile_bundle(sources, opts, isolate=isolate,
+                              beside_check=msl_check if getattr(opts, "msl_check", False) else None)
 
     try:
         return one(options)

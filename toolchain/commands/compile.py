@@ -316,9 +316,6 @@ def run(args: argparse.Namespace) -> int:
         if code is not None:
             return code
     # no warm server: compile here (isolated in a worker; in a server's fork, the fork is the isolation)
-    from ..cli import ensure_site
-
-    ensure_site()  # an emitter may be a module installed outside Prism
     from ..build_one import compile_to_dir, compile_to_file
     from ..options import CompileOptions
 
