@@ -301,15 +301,16 @@ def _warm() -> None:
     the CLI's modules and its `prism compile` parser (built once: each fork parses with it)."""
     from . import compiler, pipeline  # noqa: F401
     from . import targets as targets_mod
-    from ._native_loader import warm_glslang
+    from ._native_loader import WARM_STAGES, warm_glslang
     from .back import emitter, spirv_cross_glsl
 
-    warm_glslang(450, vulkan=True)
-    warm_glslang(hlsl=True)  # the HLSL targets re-parse their output: else every request's fork builds it
-    for t in targets_mod.all_targets().values():
-        emitter(t.emitter)
-        if t.emitter == "spirv_cross_glsl":
-            warm_glslang(*spirv_cross_glsl.dialect(t))
+    for stage in WARM_STAGES:  # glslang builds a dialect's tables per stage: each stage a request may have
+        warm_glslang(450, vulkan=True, stage=stage)
+        warm_glslang(hlsl=True, stage=stage)  # the HLSL targets re-parse their output: else every fork builds it
+        for t in targets_mod.all_targets().values():
+            emitter(t.emitter)
+            if t.emitter == "spirv_cross_glsl":
+                warm_glslang(*spirv_cross_glsl.dialect(t), stage=stage)
     from .build_one import compile_to_dir
     from .options import CompileOptions
 
