@@ -151,14 +151,15 @@ def test_a_hit_refuses_an_output_prism_did_not_make(project):
 
 
 def test_glslang_tables_are_warmed_once_per_dialect_and_process(monkeypatch):
-    """The compile server warms every table a request needs, each dialect once, however often asked."""
+    """The compile server warms every table a request needs, each dialect and stage once, however often
+    asked (glslang builds a dialect's tables per stage)."""
     from toolchain import _native_loader, daemon
 
     raw = _native_loader.native()._module
     calls = []
     for name in ("glsl_to_spirv", "glsl_check", "hlsl_to_spirv"):
         real = getattr(raw, name)
-        monkeypatch.setattr(raw, name, lambda src, *a, _real=real, _n=name, **k: calls.append((_n, src)) or _real(src, *a, **k))
+        monkeypatch.setattr(raw, name, lambda src, *a, _real=real, _n=name, **k: calls.append((_n, src, *a[:1])) or _real(src, *a, **k))
     monkeypatch.setattr(_native_loader, "_warmed", set())
     daemon._warm()
     daemon._warm()
@@ -166,9 +167,12 @@ def test_glslang_tables_are_warmed_once_per_dialect_and_process(monkeypatch):
     _native_loader.warm_glslang(450, vulkan=True)
     _native_loader.warm_glslang(hlsl=True)
     # the server's forks inherit the HLSL front end's table too (else each request built it again)
-    assert calls.count(("hlsl_to_spirv", _native_loader._HLSL_WARM)) == 1
+    assert calls.count(("hlsl_to_spirv", _native_loader._HLSL_WARM, "vertex")) == 1
+    assert calls.count(("hlsl_to_spirv", _native_loader._HLSL_WARM_FRAGMENT, "fragment")) == 1
     warm = [c for c in calls if c[1].endswith("void main() {}\n")]
-    assert len(warm) == len(set(warm)) and ("glsl_to_spirv", "#version 450\nvoid main() {}\n") in warm
+    assert len(warm) == len(set(warm))
+    assert {c[2] for c in warm if c[:2] == ("glsl_to_spirv", "#version 450\nvoid main() {}\n")} == set(
+        _native_loader.WARM_STAGES)
     assert {c[1].split("\n")[0] for c in warm if c[0] == "glsl_check"} == {"#version 330", "#version 410",
                                                                             "#version 430", "#version 450",
                                                                             "#version 300 es", "#version 310 es"}
