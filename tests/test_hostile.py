@@ -216,6 +216,22 @@ def test_06_a_crash_is_reported_at_the_stage_and_memory_is_capped(tmp_path, monk
     assert results["small"].status == "ok" and results["small"].value == 16 << 20
 
 
+def _abort_late() -> str:
+    import time
+
+    time.sleep(0.3)  # the parent's stop message (sent right after the last job) is in our socket, unread
+    os.kill(os.getpid(), signal.SIGABRT)
+    return "unreachable"
+
+
+def test_06_a_worker_dying_with_its_stop_message_unread_is_a_crash_not_a_traceback():
+    # Its socket closes with unread data, so the parent's read sees a connection reset, not an EOF.
+    from toolchain import pool
+
+    [r] = pool.run_jobs(_abort_late, [("late", ())], workers=1)
+    assert r.status == "crash" and "killed by SIGABRT" in r.value, r
+
+
 def test_06_a_library_log_is_one_line_per_diagnostic(tmp_path):
     # The GLSL re-parse of an emitted stage fails with a multi-line glslang log (found by bench/fuzz.py).
     (tmp_path / "m.wgsl").write_text(

@@ -212,7 +212,7 @@ def run_jobs(fn: Callable, jobs: Iterable[tuple[Any, tuple]], workers: int | Non
                 if w.conn in ready or w.conn.poll():
                     try:
                         result = w.conn.recv()
-                    except EOFError:
+                    except (EOFError, OSError):  # a dead worker: EOF, or a reset when it died with our stop unread
                         result = None
                     if result is not None:
                         yield result
