@@ -193,16 +193,17 @@ def binding_table(program, target):
 '''
 
 
-def test_a_target_profile_and_emitter_need_nothing_else(tmp_path):
+def throwaway_profiles(tmp_path, emitter: str):
+    """A copy of the target profiles plus `hexdump`: SPIR-V under another name, emitted by `emitter`."""
     profiles = tmp_path / "targets"
     shutil.copytree(ROOT / "targets", profiles)
-    (profiles / "hexdump.toml").write_text(textwrap.dedent('''
+    (profiles / "hexdump.toml").write_text(textwrap.dedent(f'''
         name = "hexdump"
         description = "SPIR-V under another name (a throwaway target)"
-        emitter = "throwaway_emitter"
+        emitter = "{emitter}"
         extension = "spv"
         stages = ["vertex", "fragment"]
-        clip_space = { y = "down", z = "0..1" }
+        clip_space = {{ y = "down", z = "0..1" }}
         renderers = ["lavapipe"]
         descriptor = "vulkan"
         default = false
@@ -211,6 +212,11 @@ def test_a_target_profile_and_emitter_need_nothing_else(tmp_path):
         vulkan = "1.1"
         spirv = "1.3"
     '''))
+    return profiles
+
+
+def test_a_target_profile_and_emitter_need_nothing_else(tmp_path):
+    profiles = throwaway_profiles(tmp_path, "throwaway_emitter")
     emitters = tmp_path / "emitters"
     emitters.mkdir()
     (emitters / "throwaway_emitter.py").write_text(THROWAWAY_EMITTER)
@@ -239,23 +245,7 @@ def test_an_emitter_installed_in_site_packages_is_found_without_site_at_start(tm
     import subprocess
     import sys
 
-    profiles = tmp_path / "targets"
-    shutil.copytree(ROOT / "targets", profiles)
-    (profiles / "hexdump.toml").write_text(textwrap.dedent('''
-        name = "hexdump"
-        description = "SPIR-V under another name (a throwaway target)"
-        emitter = "throwaway_site_emitter"
-        extension = "spv"
-        stages = ["vertex", "fragment"]
-        clip_space = { y = "down", z = "0..1" }
-        renderers = ["lavapipe"]
-        descriptor = "vulkan"
-        default = false
-
-        [options]
-        vulkan = "1.1"
-        spirv = "1.3"
-    '''))
+    profiles = throwaway_profiles(tmp_path, "throwaway_site_emitter")
     env = dict(os.environ, PRISM_TARGETS_DIR=str(profiles), PYTHONUSERBASE=str(tmp_path / "userbase"),
                PYTHONPATH=str(ROOT), PRISM_NO_DAEMON="1", PRISM_NO_CACHE="1")
     env.pop("PYTHONNOUSERSITE", None)

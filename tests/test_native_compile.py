@@ -20,21 +20,11 @@ from pathlib import Path
 import pytest
 
 from tests.conftest import ROOT, SHADERS
+from tests.test_compile_cache import INCLUDED  # a program with an @include
 
 CRATE = ROOT / "native" / "prism-compile"
 FRONT = CRATE / "target" / "release" / "prism-compile"
 NOT_PYTHON = "/bin/false"  # as PRISM_PY: any run that reaches "Python" fails
-INCLUDED = """@vs vs
-in vec4 position;
-void main() { gl_Position = position; }
-@end
-@fs fs
-@include tint.glsl
-out vec4 frag;
-void main() { frag = TINT; }
-@end
-@program p vs fs
-"""
 
 
 @pytest.fixture(scope="module")
