@@ -19,6 +19,7 @@
 
 use serde_json::{Map, Value};
 use sha2::{Digest, Sha256};
+use crate::install::hex;
 use std::ffi::{OsStr, OsString};
 use std::fs;
 use std::io::{Read, Write};
@@ -59,12 +60,8 @@ pub fn answer(inst: &crate::install::Install, args: &[OsString]) -> Option<i32> 
 }
 
 fn try_answer(inst: &crate::install::Install, args: &[OsString]) -> Result<i32, Miss> {
-    let off = std::env::var_os("PRISM_NO_CACHE").filter(|v| !v.is_empty() && v.as_bytes() != b"0");
-    if off.is_some() {
-        return Err("PRISM_NO_CACHE is set".into());
-    }
-    if args.iter().any(|a| a.as_bytes() == b"--no-cache") {
-        return Err("--no-cache".into());
+    if let Some(why) = crate::install::switched_off("PRISM_NO_CACHE", "--no-cache", args) {
+        return Err(why.into());
     }
     let cache = cache_dir().ok_or("no cache directory (HOME is unset)")?;
     let cwd = std::env::current_dir().map_err(|e| format!("no working directory: {e}"))?;
@@ -150,10 +147,6 @@ fn key_material(root: &[u8], cwd: &[u8], args: &[OsString], env: &[(Vec<u8>, Vec
 fn isatty(fd: i32) -> bool {
     // SAFETY: isatty only inspects the descriptor.
     unsafe { libc::isatty(fd) == 1 }
-}
-
-fn hex(bytes: &[u8]) -> String {
-    bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 fn is_key(s: &str) -> bool {

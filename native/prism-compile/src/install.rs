@@ -58,3 +58,17 @@ pub fn stats_match(stats: &Value) -> bool {
         _ => false,
     }
 }
+
+/// Lower-case hex of `bytes` (how the Python side spells its sha256 digests).
+pub fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// Whether a native path is switched off: by the environment variable `var` (anything but unset, "" or
+/// "0", as the Python side reads it) or by `flag` among the arguments.
+pub fn switched_off(var: &str, flag: &str, args: &[OsString]) -> Option<String> {
+    if std::env::var_os(var).is_some_and(|v| !v.is_empty() && v != "0") {
+        return Some(format!("{var} is set"));
+    }
+    args.iter().any(|a| a == flag).then(|| flag.to_owned())
+}

@@ -91,8 +91,7 @@ fn answer_line(sock: &mut UnixStream) -> std::io::Result<Vec<u8>> {
 
 /// The server path is off with `PRISM_NO_DAEMON` (anything but unset, "" or "0") or `--no-daemon`.
 fn enabled(args: &[OsString]) -> bool {
-    let env_on = std::env::var_os("PRISM_NO_DAEMON").map_or(true, |v| v.is_empty() || v == "0");
-    env_on && !args.iter().any(|a| a == "--no-daemon")
+    crate::install::switched_off("PRISM_NO_DAEMON", "--no-daemon", args).is_none()
 }
 
 /// `daemon._runtime_root`: `$XDG_RUNTIME_DIR`, else Python's `tempfile.gettempdir()`.
@@ -134,7 +133,7 @@ fn record_path(inst: &crate::install::Install) -> Option<PathBuf> {
     h.update(root.as_os_str().as_bytes());
     h.update(b"\n");
     h.update(inst.python.as_bytes());
-    let key: String = h.finalize().iter().map(|b| format!("{b:02x}")).collect();
+    let key = crate::install::hex(&h.finalize());
     Some(runtime_root()?.join(format!("prism-{}", uid())).join(format!("native-{}.json", &key[..20])))
 }
 
