@@ -8,14 +8,15 @@ and `MEMORY_MB` of address space (RLIMIT_AS in the worker). Workers die with the
 (PR_SET_PDEATHSIG) and do not hold its stdout, so `prism build | cat` ends when `prism build` does."""
 from __future__ import annotations
 
-import multiprocessing as mp
 import os
 import signal
 import time
-import traceback
-from dataclasses import dataclass
-from multiprocessing.connection import wait
-from typing import Any, Callable, Iterable, Iterator
+TYPE_CHECKING = False  # (not typing's: the pool is imported before every one-shot compile's worker forks)
+
+from .forked import Child, channel, wait
+
+if TYPE_CHECKING:
+    from typing import Any, Callable, Iterable, Iterator
 
 LIBRARY_SECONDS = float(os.environ.get("PRISM_LIBRARY_TIMEOUT", "30"))
 MEMORY_MB = int(os.environ.get("PRISM_WORKER_MEMORY_MB", "4096"))
@@ -23,12 +24,27 @@ _PR_SET_PDEATHSIG = 1
 _POLL_SECONDS = 0.5
 
 
-@dataclass
 class JobResult:
-    key: Any
-    status: str  # ok | error (a PrismError) | crash | internal
-    value: Any = None  # the function's result, or the PrismError, or a message
-    where: tuple[str, int, int] | None = None  # for a crash: the place in the source, when known
+    """One job's outcome. (A plain class: the pool is on the path of every one-shot `prism compile`
+    before its worker forks, and dataclasses would bring `inspect` and its imports there.)"""
+
+    __slots__ = ("key", "status", "value", "where")
+
+    def __init__(self, key: Any, status: str, value: Any = None, where: tuple[str, int, int] | None = None):
+        self.key = key
+        self.status = status  # ok | error (a PrismError) | crash | internal
+        self.value = value  # the function's result, or the PrismError, or a message
+        self.where = where  # for a crash: the place in the source, when known
+
+    def __repr__(self) -> str:
+        return f"JobResult(key={self.key!r}, status={self.status!r}, value={self.value!r}, where={self.where!r})"
+
+    def __eq__(self, other) -> bool:
+        if type(other) is not JobResult:
+            return NotImplemented
+        return (self.key, self.status, self.value, self.where) == (other.key, other.status, other.value, other.where)
+
+    __hash__ = None  # type: ignore[assignment] - compared by value
 
 
 class Crumb:
@@ -38,7 +54,7 @@ class Crumb:
 
     SIZE = 1024
 
-    def __init__(self, ctx=None):
+    def __init__(self, ctx=None):  # (`ctx`: unused, kept for callers that pass a multiprocessing context)
         import mmap
 
         self.buf = mmap.mmap(-1, self.SIZE)  # MAP_SHARED | MAP_ANONYMOUS: the forked worker writes, the parent reads
@@ -126,7 +142,7 @@ def harden_worker(parent: int) -> None:
         pass
 
 
-def _worker(conn, crumb: Crumb, fn: Callable, parent: int) -> None:
+def _worker(conn, crumb: Crumb, fn: Callable, parent: int, head_start: Callable[[], None] | None = None) -> None:
     import faulthandler
 
     harden_worker(parent)
@@ -135,6 +151,11 @@ def _worker(conn, crumb: Crumb, fn: Callable, parent: int) -> None:
     from .errors import PrismError
 
     _native_loader.breadcrumb = crumb.enter
+    if head_start is not None:
+        try:
+            head_start()
+        except Exception:  # noqa: BLE001 - only a head start: the job itself reports any failure
+            pass
     while True:
         try:
             item = conn.recv()
@@ -150,17 +171,31 @@ def _worker(conn, crumb: Crumb, fn: Callable, parent: int) -> None:
         except PrismError as exc:
             conn.send(JobResult(key, "error", exc))
         except Exception as exc:  # noqa: BLE001
+            import traceback
+
             conn.send(JobResult(key, "internal", f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}"))
 
 
 class _Worker:
-    def __init__(self, ctx, fn):
-        self.conn, child = ctx.Pipe()
-        self.crumb = Crumb(ctx)
-        self.proc = ctx.Process(target=_worker, args=(child, self.crumb, fn, os.getpid()), daemon=True)
-        self.proc.start()
+    def __init__(self, fn, head_start: Callable[[], None] | None = None):
+        self.conn, child = channel()
+        self.crumb = Crumb()
+        self.proc = Child(_worker, (child, self.crumb, fn, os.getpid(), head_start))
         child.close()
         self.job: tuple | None = None
+
+    def stop(self) -> None:
+        """Tell a worker no job is coming (it exits); harmless once it has exited."""
+        try:
+            self.conn.send(None)
+        except (BrokenPipeError, OSError):
+            pass
+
+
+def start_worker(fn: Callable, head_start: Callable[[], None] | None = None) -> _Worker:
+    """A worker for `run_jobs(fn, …, started=[worker])`, forked now: it runs `head_start()` (imports, a
+    native table built ahead) while this process prepares the job. `stop()` it if no job comes."""
+    return _Worker(fn, head_start)
 
 
 def default_jobs() -> int:
@@ -168,18 +203,23 @@ def default_jobs() -> int:
 
 
 def run_jobs(fn: Callable, jobs: Iterable[tuple[Any, tuple]], workers: int | None = None,
-             describe: Callable[[Any], str] = str) -> Iterator[JobResult]:
+             describe: Callable[[Any], str] = str, started: Iterable[_Worker] = ()) -> Iterator[JobResult]:
     """Run `fn(*args)` for each (key, args) in worker processes; yield results as they finish.
     `fn` must be a module-level function. A worker that dies, or whose library call runs past
     LIBRARY_SECONDS, yields a `crash` result naming the library it was in (`describe(key)` names the
-    file; `where` is the stage's place in the source when known)."""
+    file; `where` is the stage's place in the source when known). `started`: workers of `fn` forked
+    ahead (`start_worker`), used first."""
     pending = list(jobs)
     pending.reverse()
+    started = list(started)
     if not pending:
+        for w in started:
+            w.stop()
         return
-    ctx = mp.get_context("fork")
     n = max(1, min(workers or default_jobs(), len(pending)))
-    pool = [_Worker(ctx, fn) for _ in range(n)]
+    pool = started[:n] + [_Worker(fn) for _ in range(n - len(started[:n]))]
+    for w in started[n:]:
+        w.stop()
 
     def feed(w: _Worker) -> None:
         if pending:
@@ -195,7 +235,7 @@ def run_jobs(fn: Callable, jobs: Iterable[tuple[Any, tuple]], workers: int | Non
 
     def replace(w: _Worker) -> None:
         idx = pool.index(w)
-        pool[idx] = _Worker(ctx, fn)
+        pool[idx] = _Worker(fn)
         feed(pool[idx])
 
     try:

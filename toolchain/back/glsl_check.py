@@ -9,22 +9,47 @@ without a checker runs: `CompileOptions.defer_glsl_checks` says the caller runs 
 """
 from __future__ import annotations
 
-import multiprocessing as mp
 import os
-from multiprocessing.connection import wait
 
 from ..errors import Diagnostic, PrismError, error
+from ..forked import Child, channel, wait
 
 GL_EMITTER, HLSL_EMITTER = "spirv_cross_glsl", "spirv_cross_hlsl"
 
 
-def _checker(conn, dialects: list[tuple[int, bool]], hlsl: bool, stages: tuple[str, ...], parent: int) -> None:
+def plan(targets) -> tuple[list[tuple[int, bool]], bool, dict[str, str]]:
+    """(GL dialects, whether HLSL, {target: emitter} of the re-parsed targets) of `targets` (Target profiles)."""
+    gl = [t for t in targets if t.emitter == GL_EMITTER]
+    if gl:  # (the emitter's module only when a GL target is asked for)
+        from . import spirv_cross_glsl
+
+        dialects = sorted({spirv_cross_glsl.dialect(t) for t in gl})
+    else:
+        dialects = []
+    hlsl = any(t.emitter == HLSL_EMITTER for t in targets)
+    return dialects, hlsl, {t.name: t.emitter for t in targets if t.emitter in (GL_EMITTER, HLSL_EMITTER)}
+
+
+def _checker(conn, dialects: list[tuple[int, bool]] | None, hlsl: bool, stages: tuple[str, ...], parent: int,
+             names: list[str] | None = None) -> None:
+    """The checker process. `dialects` None: it reads the profiles of the targets `names` (None: the
+    defaults) itself and plans from them (nothing to re-parse, or a profile error: it exits; the
+    compile reports that error)."""
     import faulthandler
 
     from ..pool import harden_worker
 
     harden_worker(parent)  # dies with `prism compile`, does not hold its stdout
     faulthandler.disable()
+    if dialects is None:
+        from .. import targets as targets_mod
+
+        try:
+            dialects, hlsl, emitters = plan(targets_mod.resolve(names))
+        except PrismError:
+            return
+        if not emitters:
+            return
     from .._native_loader import native, warm_glslang
 
     n = native()
@@ -41,6 +66,24 @@ def _checker(conn, dialects: list[tuple[int, bool]], hlsl: bool, stages: tuple[s
     os._exit(0)  # nothing is left to do or flush: exit now, while `prism compile` writes its outputs
 
 
+def reparse_items(bundle, emitters: dict[str, str]) -> list[tuple]:
+    """What the checker re-parses of `bundle`: ((program, target, stage), emitter, code, stage, entry)
+    for each output of a target of `emitters` ({target: emitter})."""
+    return [((prog, t, stage), emitters[t], out.code, stage, out.entry)
+            for prog, pb in bundle.programs.items() for t, stages in pb.outputs.items()
+            if t in emitters for stage, out in stages.items()]
+
+
+def places(bundle, items: list[tuple]) -> dict[tuple[str, str, str], tuple[str, int, str]]:
+    """{(program, target, stage): (file, line, emitter)}: where a re-parse error of `items` is reported,
+    and which emitter words it."""
+    out = {}
+    for (prog, t, stage), emitter, *_ in items:
+        st = bundle.unit.program(prog).stages[stage] if bundle.unit else None
+        out[(prog, t, stage)] = (*((st.file, st.origin(1)[1]) if st else (bundle.source, 0)), emitter)
+    return out
+
+
 def _reparse(n, emitter: str, code: str, stage: str, entry: str) -> str | None:
     """glslang's complaint about one output (None: it parses), as the emitter's in-line check words it."""
     if emitter == GL_EMITTER:
@@ -54,26 +97,27 @@ def _reparse(n, emitter: str, code: str, stage: str, entry: str) -> str | None:
 
 class Checker:
     """A forked checker process for the GLSL dialects and HLSL of `targets` (Target profiles); it builds
-    their glslang tables for `stages` (of `toolchain._native_loader.WARM_STAGES`) ahead."""
+    their glslang tables for `stages` (of `toolchain._native_loader.WARM_STAGES`) ahead. `Checker.of_names`
+    forks one that reads the profiles itself (this process need not load them)."""
 
-    def __init__(self, targets, stages: tuple[str, ...] = ("vertex",)):
-        gl = [t for t in targets if t.emitter == GL_EMITTER]
-        if gl:  # (the emitter's module only when a GL target is asked for)
-            from . import spirv_cross_glsl
-
-            self.dialects = sorted({spirv_cross_glsl.dialect(t) for t in gl})
+    def __init__(self, targets, stages: tuple[str, ...] = ("vertex",), *, names=None, by_name: bool = False):
+        if by_name:
+            self.dialects, self.hlsl, self.emitters = None, False, None
         else:
-            self.dialects = []
-        self.hlsl = any(t.emitter == HLSL_EMITTER for t in targets)
-        self.emitters = {t.name: t.emitter for t in targets if t.emitter in (GL_EMITTER, HLSL_EMITTER)}
+            self.dialects, self.hlsl, self.emitters = plan(targets)
         self.proc = None
         self.sent = self.answered = False
-        if self.emitters:
-            ctx = mp.get_context("fork")
-            self.conn, child = ctx.Pipe()
-            self.proc = ctx.Process(target=_checker, args=(child, self.dialects, self.hlsl, tuple(stages), os.getpid()), daemon=True)
-            self.proc.start()
+        if by_name or self.emitters:
+            self.conn, child = channel()
+            self.proc = Child(_checker, (child, self.dialects, self.hlsl, tuple(stages), os.getpid(), names))
             child.close()
+
+    @classmethod
+    def of_names(cls, names: list[str] | None, stages: tuple[str, ...] = ("vertex",)) -> Checker:
+        """A checker for the targets named `names` (None: the defaults), their profiles read in the
+        checker. Whoever holds its `conn` in a process forked after it sends the items
+        (`reparse_items`); `expect()` then tells this object an answer is coming."""
+        return cls(None, stages, names=names, by_name=True)
 
     def check(self, bundle, source: str) -> None:
         """Re-parse every GLSL and HLSL output of `bundle`; raise the same error the in-line check would."""
@@ -84,14 +128,21 @@ class Checker:
         """Start the re-parse of `bundle`'s GLSL and HLSL outputs (`answer` waits for it)."""
         if self.proc is None:
             return
-        items = [((prog, t, stage), self.emitters[t], out.code, stage, out.entry)
-                 for prog, pb in bundle.programs.items() for t, stages in pb.outputs.items()
-                 if t in self.emitters for stage, out in stages.items()]
-        self.conn.send(items)
+        self.conn.send(reparse_items(bundle, self.emitters))
+        self.sent = True
+
+    def expect(self) -> None:
+        """The items were sent from another process (a worker forked after this checker)."""
         self.sent = True
 
     def answer(self, bundle, source: str) -> None:
         """Wait for the re-parse `send` started; raise the same error the in-line check would."""
+        if self.proc is None:
+            return
+        self.answer_at(places(bundle, reparse_items(bundle, self.emitters)), source)
+
+    def answer_at(self, where: dict[tuple[str, str, str], tuple[str, int, str]], source: str) -> None:
+        """`answer`, with the place of each (program, stage) given (`places`)."""
         if self.proc is None:
             return
         ready = wait([self.conn, self.proc.sentinel])
@@ -102,26 +153,27 @@ class Checker:
         self.answered = True
         for (prog, t, stage), problem in answers:
             if problem:
-                st = bundle.unit.program(prog).stages[stage] if bundle.unit else None
-                file, line = (st.file, st.origin(1)[1]) if st else (source, 0)
-                raise error(file, line, 1, f"target {t} ({stage}): {self._words(t, stage, problem)}")
-
-    def _words(self, target: str, stage: str, problem: str) -> str:
-        if self.emitters[target] == GL_EMITTER:
-            from .spirv_cross_glsl import rejected
-
-            return rejected(target, stage, problem)
-        from .spirv_cross_hlsl import rejected
-
-        return rejected(target, stage, problem)
+                file, line, emitter = where[(prog, t, stage)]
+                raise error(file, line, 1, f"target {t} ({stage}): {_words(emitter, t, stage, problem)}")
 
     def close(self) -> None:
         if self.proc is not None:
             self.conn.close()
             if not self.sent:  # it waits for items on a pipe whose other end it inherited itself: no EOF comes
                 self.proc.kill()
-            if self.answered:  # it is exiting: reaped without a wait (multiprocessing's next start, or at exit)
+            if self.answered:  # it is exiting: reaped if it is gone already, not waited for
+                self.proc.poll()
                 return
             self.proc.join(timeout=2)
             if self.proc.is_alive():
                 self.proc.kill()
+
+
+def _words(emitter: str, target: str, stage: str, problem: str) -> str:
+    if emitter == GL_EMITTER:
+        from .spirv_cross_glsl import rejected
+
+        return rejected(target, stage, problem)
+    from .spirv_cross_hlsl import rejected
+
+    return rejected(target, stage, problem)
