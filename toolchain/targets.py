@@ -57,13 +57,25 @@ class Target:
 
 
 
+def _read(path: Path) -> dict:
+    """One profile's data: the plain TOML profiles are written in by `profile_toml`, anything else (and
+    every error) by tomllib."""
+    from .profile_toml import loads
+
+    text = path.read_text(encoding="utf-8")
+    data = loads(text)
+    if data is None:
+        import tomllib
+
+        data = tomllib.loads(text)
+    return data
+
+
 @lru_cache(maxsize=4)
 def _load(directory: str) -> dict[str, Target]:
-    import tomllib
-
     out = {}
     for path in sorted(Path(directory).glob("*.toml")):
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
+        data = _read(path)
         t = Target(
             name=data["name"], description=data.get("description", ""), emitter=data["emitter"],
             extension=data["extension"], stages=tuple(data.get("stages", ("vertex", "fragment"))),
