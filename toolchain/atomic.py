@@ -7,12 +7,13 @@ create. New files and directories get the permissions the umask gives (not mkste
 from __future__ import annotations
 
 import os
-import shutil
 import stat
-import tempfile
 from contextlib import contextmanager
-from pathlib import Path
-from collections.abc import Iterator
+
+TYPE_CHECKING = False  # (the checks run before a compile's worker forks: pathlib, tempfile load when writing)
+if TYPE_CHECKING:
+    from collections.abc import Iterator
+    from pathlib import Path
 
 from .errors import error
 
@@ -79,6 +80,9 @@ def check_replaceable(target: str | os.PathLike) -> None:
 
 def mkdtemp_beside(target: Path, prefix: str) -> Path:
     """A new directory beside `target`, with the umask's permissions."""
+    import tempfile
+    from pathlib import Path
+
     parent = target.parent if str(target.parent) else Path(".")
     parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=prefix, dir=parent))
@@ -97,6 +101,9 @@ def atomic_dir(target: str | os.PathLike) -> Iterator[Path]:
     """Yield a fresh temporary directory beside `target`; on success it replaces `target`
     (an existing directory is swapped out and removed), on failure it is deleted and `target`
     is untouched. `target` must be replaceable (`check_replaceable`)."""
+    import shutil
+    from pathlib import Path
+
     target = Path(target)
     check_replaceable(target)
     parent = target.parent if str(target.parent) else Path(".")
@@ -129,6 +136,9 @@ def atomic_dir(target: str | os.PathLike) -> Iterator[Path]:
 
 def write_file_atomic(path: str | os.PathLike, data: bytes | str) -> None:
     """Write one file via a temporary file and rename (with the umask's permissions)."""
+    import tempfile
+    from pathlib import Path
+
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)

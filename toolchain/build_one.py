@@ -6,7 +6,6 @@ from __future__ import annotations
 import os
 import re
 import stat
-from pathlib import Path
 
 from .errors import Diagnostic, InternalError, PrismError
 
@@ -74,10 +73,17 @@ def hub_stages(sources: list[str]) -> tuple[str, ...]:
     return tuple(st for st in ("vertex", "fragment") if st in found) or ("vertex",)
 
 
-def isolated_compile_job(sources: list[str], options) -> object:
-    """`compile_job` in a fresh worker: glslang builds the hub's built-in table on a thread (the GIL
-    released) while Python imports the compiler, so the two overlap. The imports wait until the thread
-    has loaded the native core and is about to enter glslang (else it waits for the GIL behind them)."""
+_warming = False  # this process has started building the hub's glslang tables (`warm_hub`)
+
+
+def warm_hub(sources: list[str]) -> None:
+    """In a fresh worker, once: glslang builds the hub's built-in tables for `sources` on a thread (the
+    GIL released) while Python imports the compiler, so the two overlap. Returns when the thread has
+    loaded the native core and is about to enter glslang (else it would wait for the GIL behind the imports)."""
+    global _warming
+    if _warming:
+        return
+    _warming = True
     import threading
 
     version = hub_dialect(sources)
@@ -101,13 +107,32 @@ def isolated_compile_job(sources: list[str], options) -> object:
 
         threading.Thread(target=warm, daemon=True).start()
         entering.wait()
+
+
+def isolated_compile_job(sources: list[str], options) -> object:
+    """`compile_job` in a fresh worker, the hub's tables built beside the imports (`warm_hub`)."""
+    warm_hub(sources)
     return compile_job(sources, options)
 
 
-def compile_bundle(sources: list[str], options, *, isolate: bool = False, beside_check=None):
-    """Compile (in a worker process when `isolate`) and return the Bundle. `beside_check(bundle)`: more
-    checks of the outputs (the MSL clang check), run while the checker process re-parses the GLSL/HLSL
-    outputs; a re-parse error comes first, as it would in line."""
+def start_compile_worker(sources: list[str]):
+    """The worker of an isolated compile of `sources`, forked now, before the options and the checker
+    are prepared: it builds the hub's tables and imports the compiler while this process does that
+    (for `compile_to_dir` / `compile_to_file`'s `worker`; `stop()` it when no compile follows)."""
+    from .pool import start_worker
+
+    def head_start() -> None:
+        warm_hub(list(sources))
+        from . import compiler  # noqa: F401 - the job's imports, while the parent prepares the job
+
+    return start_worker(isolated_compile_job, head_start)
+
+
+def compile_bundle(sources: list[str], options, *, isolate: bool = False, beside_check=None, worker=None):
+    """Compile (in a worker process when `isolate`: `worker`, when one was started ahead for these
+    sources by `start_compile_worker`) and return the Bundle. `beside_check(bundle)`: more checks of the
+    outputs (the MSL clang check), run while the checker process re-parses the GLSL/HLSL outputs; a
+    re-parse error comes first, as it would in line."""
     if not isolate:
         bundle = compile_job(list(sources), options)
         if beside_check is not None:
@@ -123,7 +148,7 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False, beside
     checker = Checker(targets_mod.resolve(options.targets), stages=hub_stages(sources))
     deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
     jobs = run_jobs(isolated_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
-                    describe=lambda key: ", ".join(key))
+                    describe=lambda key: ", ".join(key), started=[worker] if worker is not None else ())
     try:
         result = next(jobs)
         if result.status == "ok":
@@ -230,14 +255,16 @@ def check_outputs(out_dir: str, depfile: str | None, *, single_file: bool = Fals
 
 
 def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | None = None,
-                   isolate: bool = False, codegen=None, cache: tuple[str, str] | None = None) -> str:
+                   isolate: bool = False, codegen=None, cache: tuple[str, str] | None = None,
+                   worker=None) -> str:
     """Compile and write atomically; returns a one-line summary. `codegen`: kinds of uniform-struct
     code to add ("python" -> OUT/MODULE_uniforms.py, "c" -> OUT/MODULE_uniforms.h). `cache`: (directory,
-    input key) of the result cache (`toolchain.build.compile_cache`): the outputs are stored there."""
+    input key) of the result cache (`toolchain.build.compile_cache`): the outputs are stored there.
+    `worker`: the isolated compile's worker, started ahead (`start_compile_worker`)."""
     from .build.compile_cache import summary_line
 
     check_outputs(out_dir, depfile)
-    bundle = checked_bundle(sources, options, isolate=isolate)
+    bundle = checked_bundle(sources, options, isolate=isolate, worker=worker)
     files = output_files(bundle, codegen, out_dir)
     try:
         write_files(out_dir, files)
@@ -246,9 +273,12 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
     except OSError as exc:
         raise PrismError(Diagnostic(str(out_dir), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
     if cache and not bundle.missing:  # a partial (--keep-going) output is no result to answer again
-        from .build import compile_cache
+        from pathlib import Path
 
-        compile_cache.store(compile_cache.Cache(Path(cache[0])), cache[1], bundle, files)
+        from .build import compile_cache
+        from .build.cache import Cache
+
+        compile_cache.store(Cache(Path(cache[0])), cache[1], bundle, files)
     n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
     targets = {t for p in bundle.programs.values() for t in p.outputs}
     summary = summary_line(bundle.source, len(bundle.programs), n_files, targets, out_dir, bundle.warnings)
@@ -261,12 +291,12 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
 
 
 def compile_to_file(sources: list[str], out_file: str, options, *, depfile: str | None = None,
-                    isolate: bool = False) -> str:
+                    isolate: bool = False, worker=None) -> str:
     """`prism compile … -o FILE.EXT`: the one stage of the one program, for the one target of `options`,
     written to exactly `out_file` (atomically; no manifest or reflection). More than one program or
     stage is refused (nothing written)."""
     check_outputs(out_file, depfile, single_file=True)
-    bundle = compile_bundle(sources, options, isolate=isolate)
+    bundle = compile_bundle(sources, options, isolate=isolate, worker=worker)
     outputs = [o for p in bundle.programs.values() for stages in p.outputs.values() for o in stages.values()]
     if len(outputs) != 1:
         what = ", ".join(f"{p.name}: {'/'.join(next(iter(p.outputs.values()), {}))}" for p in bundle.programs.values())
@@ -288,21 +318,20 @@ def compile_to_file(sources: list[str], out_file: str, options, *, depfile: str 
     return f"prism: {bundle.source}: {out.stage} stage ({out.target}, entry point {out.entry}) -> {out_file}"
 
 
-def checked_bundle(sources: list[str], options, *, isolate: bool = False):
+def checked_bundle(sources: list[str], options, *, isolate: bool = False, worker=None):
     """Compile with every check Prism runs on the outputs (the GLSL re-parse, the MSL clang check).
     With `options.keep_going`, a compile that fails is retried target by target: the bundle holds the
-    targets that pass, complete, and `missing` lists each other one with its first error."""
-    import dataclasses
-
-    from . import targets as targets_mod
-
+    targets that pass, complete, and `missing` lists each other one with its first error. `worker`
+    (started ahead) takes the first compile."""
     def msl_check(bundle) -> None:
         if any("msl" in p.outputs for p in bundle.programs.values()):
             from .back.msl.check import check_bundle
             check_bundle(bundle)
 
+    ahead = [worker] if worker is not None else []
+
     def one(opts):
-        return compile_bundle(sources, opts, isolate=isolate,
+        return compile_bundle(sources, opts, isolate=isolate, worker=ahead.pop() if ahead else None,
                               beside_check=msl_check if getattr(opts, "msl_check", False) else None)
 
     try:
@@ -310,6 +339,10 @@ def checked_bundle(sources: list[str], options, *, isolate: bool = False):
     except PrismError:
         if not getattr(options, "keep_going", False):
             raise
+    import dataclasses
+
+    from . import targets as targets_mod
+
     ok, missing, errors = [], [], []
     for t in targets_mod.resolve(options.targets):
         try:

@@ -8,13 +8,12 @@ source line and a caret under the column, in colour unless NO_COLOR; `json` is o
 """
 from __future__ import annotations
 
-import json
 import os
 import sys
-from collections.abc import Iterable
-from typing import TYPE_CHECKING
 
+TYPE_CHECKING = False  # (not `typing`'s: every `prism` process imports this module, keep it light)
 if TYPE_CHECKING:
+    from collections.abc import Iterable
     from typing import TextIO
 
 _FIELDS = ("file", "line", "col", "message", "severity")
@@ -75,6 +74,8 @@ class Diagnostic:
         """Render as `gcc` (FILE:LINE:COL: error: msg), `msvc` (FILE(LINE,COL): error: msg) or `json`;
         `color`: ANSI SGR codes on the position and the severity (as gcc and rustc print them)."""
         if errfmt == "json":
+            import json
+
             return json.dumps(self.as_dict())
         # one line per diagnostic, whatever a library's log holds (tools parse these line by line)
         message = "; ".join(ln.strip() for ln in self.message.splitlines() if ln.strip()) or self.message
@@ -226,6 +227,8 @@ class Reporter:
 
     def close(self) -> None:
         if self.errfmt == "json" and not self.handed_off:
+            import json
+
             doc: dict = {"diagnostics": self.collected}
             if self.summary_text is not None:
                 doc["summary"] = self.summary_text

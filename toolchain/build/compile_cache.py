@@ -31,12 +31,14 @@ the Python CLI runs as before.
 """
 from __future__ import annotations
 
-import json
 import os
 import sys
-from pathlib import Path
 
-from .cache import Cache, hash_deps, toolchain_stamp
+TYPE_CHECKING = False  # `enabled()` is asked before every compile: the cache's own imports load on use
+if TYPE_CHECKING:
+    from pathlib import Path
+
+    from .cache import Cache
 
 OFF_ENV, DIR_ENV = "PRISM_NO_CACHE", "PRISM_COMPILE_CACHE"
 
@@ -46,6 +48,8 @@ def enabled() -> bool:
 
 
 def cache_dir() -> Path:
+    from pathlib import Path
+
     env = os.environ.get(DIR_ENV)
     if env:
         return Path(env)
@@ -67,6 +71,8 @@ def _msl_checker(options: dict) -> str | None:
 
 def input_key(cache: Cache, sources: list[str], options: dict, codegen) -> str:
     """The input key of one `prism compile` request (see the module docstring)."""
+    from .cache import Cache, toolchain_stamp
+
     stamp = toolchain_stamp()
     return Cache.input_key(tools=cache.tool_versions(stamp), stamp=stamp, sources=list(sources),
                            paths=[os.path.abspath(s) for s in sources], cwd=os.getcwd(),
@@ -76,6 +82,8 @@ def input_key(cache: Cache, sources: list[str], options: dict, codegen) -> str:
 def find(sources: list[str], options: dict, codegen) -> tuple[tuple[str, str] | None, dict | None]:
     """((cache directory, input key), the pack when this compile is cached). A cache directory that
     cannot be read or written gives (None, None): the compile runs uncached."""
+    from .cache import Cache
+
     cache = Cache(cache_dir().absolute())
     try:
         ik = input_key(cache, sources, options, codegen)
@@ -87,12 +95,18 @@ def find(sources: list[str], options: dict, codegen) -> tuple[tuple[str, str] | 
 def summary_line(source: str, programs: int, stage_files: int, targets, out_dir: str, warnings=()) -> str:
     """What `prism compile` prints (the same for a compile and a cache hit): its located warnings (a dropped
     gl_PointSize write, ...), then one line."""
+    from pathlib import Path
+
     return "".join(f"{w}\n" for w in warnings) + f"prism: {source}: {programs} program(s), {stage_files} stage files " \
            f"({', '.join(sorted(targets))}) -> {Path(out_dir)}"
 
 
 def lookup(cache: Cache, ik: str) -> dict | None:
     """The pack ({"files", "meta"}) for `ik` when every recorded dependency is unchanged, else None."""
+    from pathlib import Path
+
+    from .cache import Cache, hash_deps
+
     deps = cache.read_deps(ik)
     if deps is None or not all(os.path.isabs(d) for d in deps):
         return None
@@ -127,6 +141,10 @@ def restore(pack: dict, out_dir: str, depfile: str | None) -> str:
 
 def store(cache: Cache, ik: str, bundle, files: dict[str, bytes]) -> None:
     """Remember a successful compile's files under `ik` + the content of what it read."""
+    from pathlib import Path
+
+    from .cache import Cache, hash_deps
+
     deps = [os.path.abspath(d) for d in bundle.dependencies]
     ck = Cache.content_key(ik, hash_deps(deps, Path("/"), {}))
     n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
@@ -213,6 +231,8 @@ def _isatty(stream) -> bool:
 
 
 def direct_path(cache_root: str | os.PathLike, dkey: str) -> Path:
+    from pathlib import Path
+
     return Path(cache_root) / "direct" / dkey[:2] / f"{dkey}.json"
 
 
@@ -236,8 +256,12 @@ def remember_direct(cached: tuple[str, str], argv: list[str], options: dict, out
     after `compile`, `stderr` exactly what the CLI printed (nothing goes to stdout). Skipped (the next
     call just runs Python) when the pack is not in the cache, a dependency is unreadable, or a path or the
     text is not UTF-8; a cache that cannot be written only costs the native hit."""
+    import json
+    from pathlib import Path
+
     from ..build_one import depfile_text
     from ..identity import identity_stats
+    from .cache import Cache, hash_deps
     from .fsutil import write_file_atomic
 
     cache = Cache(Path(cached[0]))

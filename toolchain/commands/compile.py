@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from ._diagnostics import add_diagnostic_options
 
@@ -116,6 +115,15 @@ def parse_defines(items: list[str]) -> dict[str, str]:
     return out
 
 
+def _name_parts(path: str) -> tuple[str, str]:
+    """(stem, suffix) of the last component of `path`, as `pathlib.PurePosixPath` gives them (pathlib
+    itself loads only after the compile's worker has forked)."""
+    parts = [p for p in path.split("/") if p and p != "."]
+    name = parts[-1] if parts else ""
+    i = name.rfind(".")
+    return (name[:i], name[i:]) if 0 < i < len(name) - 1 else (name, "")
+
+
 def _split(text: str | None) -> list[str]:
     return [x.strip() for x in (text or "").split(",") if x.strip()]
 
@@ -150,7 +158,7 @@ def single_file_target(out: str, names: list[str] | None) -> str | None:
     or name as its suffix, or an existing directory). Ambiguous cases are refused."""
     import os
 
-    suffix = Path(out).suffix.lower().lstrip(".")
+    suffix = _name_parts(out)[1].lower().lstrip(".")
     if not suffix or os.path.isdir(out):
         return None
     from .. import targets as targets_mod
@@ -247,6 +255,20 @@ def _via_server(args: argparse.Namespace) -> int | None:
     raise server_failure(answer, args.sources)
 
 
+def _server_module(args: argparse.Namespace):
+    """`toolchain.daemon` where it can matter: when this compile may use a warm server, or when it runs
+    in a server's request fork (whose server imported it: `daemon.serving()`). None when neither holds
+    (PRISM_NO_DAEMON=1 or --no-daemon, outside a server): its sockets and hashing stay unimported."""
+    import os
+    import sys
+
+    if args.no_daemon or os.environ.get("PRISM_NO_DAEMON", "") not in ("", "0"):  # (daemon.enabled's test)
+        return sys.modules.get(f"{__package__.rpartition('.')[0]}.daemon")
+    from .. import daemon
+
+    return daemon
+
+
 def run(args: argparse.Namespace) -> int:
     import os
 
@@ -273,9 +295,8 @@ def run(args: argparse.Namespace) -> int:
     if "-" in sources:
         if len(sources) > 1:
             raise _bad("'-' (standard input) must be the only source")
-        from .. import daemon
-
-        if daemon.enabled() and not args.no_daemon:  # before this process reads standard input: the fork does
+        daemon = _server_module(args)
+        if daemon is not None and daemon.enabled() and not args.no_daemon:  # before this process reads stdin: the fork does
             code = _via_server(args)
             if code is not None:
                 return code
@@ -287,8 +308,8 @@ def run(args: argparse.Namespace) -> int:
         if len(sources) > 1:
             raise _bad(f"-S {args.stage} names the stage of one source file, not of {len(sources)}")
         options["stage"] = STAGES[args.stage]
-    stem = "stdin" if "stdin" in options else Path(sources[0]).stem
-    out = args.output or str(Path("build") / stem)
+    stem = "stdin" if "stdin" in options else _name_parts(sources[0])[0]
+    out = args.output or (f"build/{stem}" if stem else "build")
     single = single_file_target(out, targets) if args.output else None
     if single:
         options["targets"] = [single]
@@ -297,7 +318,7 @@ def run(args: argparse.Namespace) -> int:
     depfile = depfile_path(args, out)
     codegen = [k.strip() for k in args.codegen.split(",") if k.strip()] if args.codegen else None
     cached = None  # (directory, input key) of the result cache
-    from ..build import compile_cache
+    from ..build import compile_cache  # (light: the cache's own modules load only when it is used)
 
     # an unchanged compile: its outputs from the cache (not for standard input or a single output file)
     if compile_cache.enabled() and not args.no_cache and not single and "stdin" not in options:
@@ -308,24 +329,33 @@ def run(args: argparse.Namespace) -> int:
                 args.reporter.summary(summary)
             _remember_direct(args, cached, options, out, depfile, summary)
             return 0
-    from .. import daemon
-
-    use_daemon = daemon.enabled() and not args.no_daemon
+    daemon = _server_module(args)
+    use_daemon = daemon is not None and daemon.enabled() and not args.no_daemon
     if use_daemon and not asked:
         code = _via_server(args)
         if code is not None:
             return code
     # no warm server: compile here (isolated in a worker; in a server's fork, the fork is the isolation)
-    from ..build_one import compile_to_dir, compile_to_file
-    from ..options import CompileOptions
+    from ..build_one import compile_to_dir, compile_to_file, start_compile_worker
 
-    daemon.announce(sources)
-    isolate = not daemon.serving()
-    if single:
-        summary = compile_to_file(sources, out, CompileOptions(**options), depfile=depfile, isolate=isolate)
-    else:
-        summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=depfile, isolate=isolate,
-                                 codegen=codegen, cache=cached)
+    if daemon is not None:
+        daemon.announce(sources)
+    isolate = daemon is None or not daemon.serving()
+    # the worker forks first: it builds glslang's hub tables and imports the compiler while this process
+    # builds the options, reads the target profiles and starts the checker
+    worker = start_compile_worker(sources) if isolate else None
+    try:
+        from ..options import CompileOptions
+
+        if single:
+            summary = compile_to_file(sources, out, CompileOptions(**options), depfile=depfile, isolate=isolate,
+                                      worker=worker)
+        else:
+            summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=depfile, isolate=isolate,
+                                     codegen=codegen, cache=cached, worker=worker)
+    finally:
+        if worker is not None:
+            worker.stop()  # (it has its stop already when it took the compile)
     if use_daemon:
         daemon.spawn()  # leave one for the next call
     if not args.quiet:

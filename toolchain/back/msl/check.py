@@ -9,12 +9,11 @@ most identifiers with it; else the stage's first line), naming the emitted file,
 """
 from __future__ import annotations
 
-import hashlib
 import re
-import subprocess
 
-from . import clang as build, source
+from . import clang as build
 
+# (hashlib, subprocess and the harness's `source` load only when clang is there to run)
 _DIAG = re.compile(r"^<stdin>:(\d+):(\d+): (?:fatal )?error: (.*)$", re.M)
 _IDENT = re.compile(r"[A-Za-z_]\w*")
 # words both languages share that say nothing about where a line came from
@@ -24,6 +23,8 @@ _COMMON = {"in", "out", "inout", "uniform", "const", "return", "if", "else", "fo
 
 
 def _key(cxx: str, text: str) -> str:
+    import hashlib
+
     h = hashlib.sha256(build.compiler_id(cxx) + b"\0check\0")
     for p in build.shim_files():
         h.update(p.read_bytes())
@@ -51,6 +52,7 @@ def check_bundle(bundle) -> None:
     cxx = build.clang()
     if cxx is None:
         return
+    from . import source
     items = [(prog, stage, out) for prog, pb in bundle.programs.items()
              for t, stages in pb.outputs.items() if t == "msl" for stage, out in stages.items()]
     done = build.cache_root() / "msl-check"
@@ -60,6 +62,8 @@ def check_bundle(bundle) -> None:
         key = _key(cxx, prepared.text)
         if (done / key).exists():
             continue
+        import subprocess
+
         p = subprocess.Popen([cxx, *build.BASE_FLAGS, "-fsyntax-only", "-ferror-limit=1", "-I", str(build.SHIM), "-"],
                              stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         p.stdin.write(prepared.text)
