@@ -73,14 +73,18 @@ def tracked(self, name):
             log(f"{name}({a[1] if len(a) > 1 and isinstance(a[1], str) else ''}) {(time.time() - t) * 1000:.1f} ms")
     return call
 nl._Tracked.__getattr__ = tracked
-real_job = bo.isolated_compile_job
-def job(*a, **k):
-    ROLE[os.getpid()] = "worker"; log("compile job starts")
-    try:
-        return real_job(*a, **k)
-    finally:
-        log("compile job ends")
-bo.isolated_compile_job = job
+for name in ("isolated_compile_job", "outputs_job"):  # (the one-shot CLI's job; the other paths' job)
+    def job(*a, _real=getattr(bo, name), **k):
+        ROLE[os.getpid()] = "worker"; log("compile job starts")
+        try:
+            return _real(*a, **k)
+        finally:
+            log("compile job ends")
+    setattr(bo, name, job)
+real_head = bo.warm_hub
+def head(*a, **k):
+    ROLE[os.getpid()] = "worker"; log("worker starts"); return real_head(*a, **k)
+bo.warm_hub = head
 real_checker = gc._checker
 def checker(*a, **k):
     ROLE[os.getpid()] = "checker"; log("checker starts")
@@ -91,17 +95,32 @@ for name in ("compile_bundle", "write_files"):
     def wrapped(*a, _real=real, _name=name, **k):
         log(f"{_name} starts"); r = _real(*a, **k); log(f"{_name} ends"); return r
     setattr(bo, name, wrapped)
-real_send, real_answer = gc.Checker.send, gc.Checker.answer
+real_send, real_answer_at, real_places = gc.Checker.send, gc.Checker.answer_at, gc.places
 def send(self, *a, **k):
     r = real_send(self, *a, **k); log("outputs sent to the checker"); return r
-def answer(self, *a, **k):
-    r = real_answer(self, *a, **k); log("checker answered"); return r
-gc.Checker.send, gc.Checker.answer = send, answer
-import toolchain.back.msl.check as mc
-real_msl = mc.check_bundle
-def msl(*a, **k):
-    log("MSL check starts"); r = real_msl(*a, **k); log("MSL check ends"); return r
-mc.check_bundle = msl
+def answer_at(self, *a, **k):
+    r = real_answer_at(self, *a, **k); log("checker answered"); return r
+def places(*a, **k):  # (the worker's send to the checker is right before)
+    log("outputs sent to the checker"); return real_places(*a, **k)
+gc.Checker.send, gc.Checker.answer_at, gc.places = send, answer_at, places
+def patch_msl(mc):  # when toolchain.back.msl.check is imported (by whichever process runs the check)
+    real_msl = mc.check_bundle
+    def msl(*a, **k):
+        log("MSL check starts"); r = real_msl(*a, **k); log("MSL check ends"); return r
+    mc.check_bundle = msl
+class OnImport:  # runs patch_msl right after the module's own code, not before `main` (no import here)
+    def find_spec(self, name, path=None, target=None):
+        if name != "toolchain.back.msl.check":
+            return None
+        sys.meta_path.remove(self)
+        import importlib.util
+        spec = importlib.util.find_spec(name)
+        real_exec = spec.loader.exec_module
+        def exec_module(module):
+            real_exec(module); patch_msl(module)
+        spec.loader.exec_module = exec_module
+        return spec
+sys.meta_path.insert(0, OnImport())
 from toolchain.cli import main
 sys.argv = ["prism"] + sys.argv[2:]
 rc = main()

@@ -285,3 +285,76 @@ def test_glslang_parses_each_stage_once_per_compile(monkeypatch, targets):
     bundle = compile_bundle([str(SHADERS / "cube.glsl")], CompileOptions(targets=targets))
     assert sorted(calls) == ["fragment", "vertex"]
     assert bundle.programs["cube"].descriptors  # the descriptors were made, from the same parse
+
+
+# What the parent of a one-shot `prism compile` (PRISM_NO_DAEMON=1, PRISM_NO_CACHE=1) has imported when its
+# compile worker forks, and when it exits: the compiler, its classes and the heavy standard modules load in
+# the worker (and the checker) only. Prints {"fork": [...], "exit": [...]} (sys.modules at each).
+LIGHT_PROBE = """
+import os, sys
+seen = {}
+real_fork = os.fork
+def fork():
+    pid = real_fork()
+    if pid:
+        seen.setdefault("fork", sorted(sys.modules))
+    return pid
+os.fork = fork
+from toolchain.cli import main
+rc = main(sys.argv[1:])
+seen["exit"] = sorted(sys.modules)
+import json
+print(json.dumps(seen))
+sys.exit(rc)
+"""
+# never imported by that parent (each made lazy for it; a regression brings back its milliseconds)
+NOT_IN_THE_PARENT = {"multiprocessing", "tomllib", "dataclasses", "inspect", "socket", "ctypes", "typing",
+                     "pickle", "toolchain.compiler", "toolchain.bundle", "toolchain.front", "toolchain.hub",
+                     "toolchain.options", "toolchain.targets", "toolchain.daemon", "toolchain.build.cache",
+                     "toolchain.back.msl", "toolchain._native", "toolchain._native_loader"}
+# not before the worker forks (the parent loads these only to write the outputs)
+NOT_BEFORE_THE_FORK = NOT_IN_THE_PARENT | {"pathlib", "json", "hashlib", "tempfile", "subprocess"}
+
+
+def _loaded(modules: list[str], names: set[str]) -> list[str]:
+    return sorted(m for m in modules if m in names or m.rsplit(".", 1)[0] in names or
+                  any(m.startswith(n + ".") for n in names))
+
+
+def test_the_one_shot_compiles_parent_stays_light(tmp_path):
+    """The parent of a cold one-shot compile forks its worker before importing anything heavy, and never
+    imports the compiler, its classes, multiprocessing, tomllib or dataclasses (the worker sends plain data)."""
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, PYTHONPATH=str(ROOT), PRISM_NO_DAEMON="1", PRISM_NO_CACHE="1")
+    r = subprocess.run([sys.executable, "-S", "-c", LIGHT_PROBE, "compile", str(SHADERS / "cube.glsl"), "-q",
+                        "-o", "out"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    seen = json.loads(r.stdout.strip().splitlines()[-1])
+    assert (tmp_path / "out" / "cube.vert.spv").is_file() and (tmp_path / "out" / "manifest.json").is_file()
+    assert _loaded(seen["fork"], NOT_BEFORE_THE_FORK) == []
+    assert _loaded(seen["exit"], NOT_IN_THE_PARENT) == []
+
+
+def test_the_light_parent_check_sees_a_heavy_import():
+    assert _loaded(["json", "dataclasses", "toolchain.front.model", "toolchain.cli"], NOT_IN_THE_PARENT) == \
+        ["dataclasses", "toolchain.front.model"]
+
+
+def test_help_imports_no_compile_machinery():
+    """`prism --help` lists every command without importing what compiling needs."""
+    import os
+    import subprocess
+    import sys
+
+    probe = ("import sys; from toolchain.cli import main\ntry:\n    main(['--help'])\nexcept SystemExit:\n"
+             "    pass\nloaded = sorted(sys.modules)\nimport json\nprint(json.dumps(loaded))")
+    r = subprocess.run([sys.executable, "-S", "-c", probe], env=dict(os.environ, PYTHONPATH=str(ROOT)),
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    heavy = {"multiprocessing", "tomllib", "dataclasses", "socket", "ctypes", "hashlib", "subprocess",
+             "toolchain.compiler", "toolchain.targets", "toolchain.options", "toolchain.pool", "toolchain.daemon",
+             "toolchain.build_one", "toolchain.front", "toolchain.back"}
+    assert _loaded(json.loads(r.stdout.strip().splitlines()[-1]), heavy) == []

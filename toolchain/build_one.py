@@ -165,8 +165,123 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False, beside
     finally:
         checker.close()
         jobs.close()  # (the worker has exited by now: it was told it had no further job with its one job)
+    _raise_failure(result, sources)
+    return result.value
+
+
+class WorkerOutputs:
+    """What the worker of a one-shot compile sends back (`outputs_job`): the artifact directory's files
+    and what the parent reports, as plain data, so that the parent imports none of the compiler's
+    classes (dataclasses, the bundle, the front end's model) to read it."""
+
+    __slots__ = ("files", "dependencies", "summary", "where", "deferred", "failure")
+
+    def __init__(self, files: dict[str, bytes], dependencies: list[str], summary: tuple | None,
+                 where: dict | None, deferred: PrismError | None, failure: Exception | None = None):
+        self.files = files  # relative path -> bytes (`output_files`)
+        self.dependencies = dependencies
+        self.summary = summary  # `summary_of`
+        self.where = where  # the re-parse items sent to the checker: their places (`glsl_check.places`); None: none sent
+        self.deferred = deferred  # the MSL check's error, else codegen's: raised after the re-parse's
+        self.failure = failure  # reading the target profiles raised this: the parent raises it as its own
+
+
+_checker_conn = None  # in the worker of `compile_outputs_to_dir`: the channel to the checker forked before it
+
+
+def outputs_job(sources: list[str], options: dict, out_dir: str, codegen) -> WorkerOutputs:
+    """The one-shot compile in its worker: compile (`options`: CompileOptions' keyword arguments), send
+    the GLSL/HLSL outputs to the checker, run the MSL check meanwhile, and lay out the files."""
+    from . import targets as targets_mod
+    from .back.glsl_check import places, plan, reparse_items
+    from .options import CompileOptions
+
+    warm_hub(sources)
+    opts = CompileOptions(**options, defer_glsl_checks=_checker_conn is not None)
+    try:  # (where the parent read them before it forked a worker: their failures are its own, a bug not a crash)
+        emitters = plan(targets_mod.resolve(opts.targets))[2]
+    except PrismError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - a broken profile (a missing key, bad TOML): raised by the parent
+        return WorkerOutputs({}, [], None, None, None, failure=exc)
+    bundle = compile_job(sources, opts)
+    where = None
+    if _checker_conn is not None:
+        items = reparse_items(bundle, emitters)
+        if items:
+            try:
+                _checker_conn.send(items)
+            except OSError:  # the checker died: the parent reports it as it reports any checker crash
+                pass
+            where = places(bundle, items)
+    deferred = None
+    try:
+        if opts.msl_check and any("msl" in p.outputs for p in bundle.programs.values()):
+            from .back.msl.check import check_bundle
+            check_bundle(bundle)
+        files = output_files(bundle, codegen, out_dir)
+    except PrismError as exc:
+        deferred, files = exc, {}
+    return WorkerOutputs(files, list(bundle.dependencies), summary_of(bundle), where, deferred)
+
+
+def compile_outputs_to_dir(sources: list[str], out_dir: str, options: dict, *, depfile: str | None = None,
+                           codegen=None, cache: tuple[str, str] | None = None) -> str:
+    """`compile_to_dir` of a one-shot `prism compile` (isolated, without --keep-going; `options`: the keyword
+    arguments of CompileOptions), the same outputs, checks and messages: the checker and then the worker
+    fork first (the checker reads the target profiles itself), the worker compiles, checks and lays out
+    the files (`outputs_job`), and this process only writes them."""
+    from .back.glsl_check import Checker
+    from .pool import run_jobs, start_worker
+
+    checker = Checker.of_names(options.get("targets"), stages=hub_stages(sources))
+    conn = checker.conn if checker.proc is not None else None
+
+    def head_start() -> None:
+        global _checker_conn
+        _checker_conn = conn
+        warm_hub(list(sources))
+        from . import compiler  # noqa: F401 - the job's imports, while the parent prepares the job
+
+    worker = start_worker(outputs_job, head_start)
+    jobs = None
+    try:
+        check_outputs(out_dir, depfile)
+        jobs = run_jobs(outputs_job, [(tuple(sources), (list(sources), options, out_dir, codegen))], workers=1,
+                        describe=lambda key: ", ".join(key), started=[worker])
+        result = next(jobs)
+        if result.status == "ok":
+            got = result.value
+            if got.failure is not None:
+                raise got.failure
+            if got.where is not None:
+                checker.expect()
+                checker.answer_at(got.where, sources[0])
+            if got.deferred is not None:
+                raise got.deferred
+    finally:
+        checker.close()
+        if jobs is not None:
+            jobs.close()  # (the worker has exited by now: it was told it had no further job with its one job)
+        worker.stop()
+    _raise_failure(result, sources)
+    try:
+        write_files(out_dir, got.files)
+        if depfile:
+            write_depfile(depfile, out_dir, got.dependencies)
+    except OSError as exc:
+        raise PrismError(Diagnostic(str(out_dir), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
+    if cache:
+        _store(cache, got.summary, got.dependencies, got.files)
+    from .build.compile_cache import summary_line
+
+    return summary_line(*got.summary[:4], out_dir, got.summary[4])
+
+
+def _raise_failure(result, sources: list[str]) -> None:
+    """The error of a job that did not end "ok" (a compile error, a crash of the worker, a bug in Prism)."""
     if result.status == "ok":
-        return result.value
+        return
     if result.status == "error":
         raise result.value
     if result.status == "crash":
@@ -174,7 +289,7 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False, beside
         raise PrismError(Diagnostic(file, line, col, result.value))
     first = result.value.splitlines()[0] if result.value else "unknown"
     raise InternalError(Diagnostic(sources[0], 0, 0, first if "internal error" in first else
-                                f"internal error while compiling {sources[0]}: {first}"))
+                                   f"internal error while compiling {sources[0]}: {first}"))
 
 
 def depfile_escape(p: str) -> str:
@@ -272,22 +387,33 @@ def compile_to_dir(sources: list[str], out_dir: str, options, *, depfile: str | 
             write_depfile(depfile, out_dir, bundle.dependencies)
     except OSError as exc:
         raise PrismError(Diagnostic(str(out_dir), 0, 0, f"cannot write output: {exc.strerror or exc}")) from None
+    summary_data = summary_of(bundle)
     if cache and not bundle.missing:  # a partial (--keep-going) output is no result to answer again
-        from pathlib import Path
-
-        from .build import compile_cache
-        from .build.cache import Cache
-
-        compile_cache.store(Cache(Path(cache[0])), cache[1], bundle, files)
-    n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
-    targets = {t for p in bundle.programs.values() for t in p.outputs}
-    summary = summary_line(bundle.source, len(bundle.programs), n_files, targets, out_dir, bundle.warnings)
+        _store(cache, summary_data, bundle.dependencies, files)
+    summary = summary_line(*summary_data[:4], out_dir, summary_data[4])
     if bundle.missing:  # --keep-going: written what compiled; exit 1 with each missing target's error
         raise PrismError([Diagnostic(m["file"], m["line"], m["col"], m["message"]) for m in bundle.missing]
                          + [Diagnostic(bundle.source, 0, 0, f"{summary.splitlines()[-1]}; missing: "
                                        f"{', '.join(dict.fromkeys(m['target'] for m in bundle.missing))} "
                                        f"(listed in manifest.json `missing`)", "note")])
     return summary
+
+
+def summary_of(bundle) -> tuple[str, int, int, set[str], list[str]]:
+    """(source, programs, stage files, targets, warnings): what the summary line and the result cache say
+    of a compile."""
+    n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
+    targets = {t for p in bundle.programs.values() for t in p.outputs}
+    return bundle.source, len(bundle.programs), n_files, targets, [str(w) for w in bundle.warnings]
+
+
+def _store(cache: tuple[str, str], summary: tuple, dependencies: list[str], files: dict[str, bytes]) -> None:
+    from pathlib import Path
+
+    from .build import compile_cache
+    from .build.cache import Cache
+
+    compile_cache.store(Cache(Path(cache[0])), cache[1], summary, dependencies, files)
 
 
 def compile_to_file(sources: list[str], out_file: str, options, *, depfile: str | None = None,

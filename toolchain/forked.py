@@ -65,10 +65,24 @@ class Channel:
         self._r = self._w = -1
 
 
+PIPE_BYTES = 1 << 20  # what a send may hold before the receiver reads (Linux's default is 64 KiB)
+
+
+def _pipe() -> tuple[int, int]:
+    r, w = os.pipe()
+    try:
+        import fcntl
+
+        fcntl.fcntl(w, fcntl.F_SETPIPE_SZ, PIPE_BYTES)
+    except (ImportError, AttributeError, OSError):  # not Linux, or above /proc/sys/fs/pipe-max-size
+        pass
+    return r, w
+
+
 def channel() -> tuple[Channel, Channel]:
     """A connected pair: what one end sends, the other receives (both ways)."""
-    a_r, b_w = os.pipe()
-    b_r, a_w = os.pipe()
+    a_r, b_w = _pipe()
+    b_r, a_w = _pipe()
     return Channel(a_r, a_w), Channel(b_r, b_w)
 
 

@@ -46,7 +46,7 @@ def _checker(conn, dialects: list[tuple[int, bool]] | None, hlsl: bool, stages: 
 
         try:
             dialects, hlsl, emitters = plan(targets_mod.resolve(names))
-        except PrismError:
+        except Exception:  # noqa: BLE001 - a profile that cannot be read: the compile reports it
             return
         if not emitters:
             return

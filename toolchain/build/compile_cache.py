@@ -139,20 +139,20 @@ def restore(pack: dict, out_dir: str, depfile: str | None) -> str:
     return summary_line(source, programs, stage_files, targets, out_dir, meta.get("warnings", ()))
 
 
-def store(cache: Cache, ik: str, bundle, files: dict[str, bytes]) -> None:
-    """Remember a successful compile's files under `ik` + the content of what it read."""
+def store(cache: Cache, ik: str, summary: tuple, dependencies: list[str], files: dict[str, bytes]) -> None:
+    """Remember a successful compile's files under `ik` + the content of what it read. `summary`: (source,
+    programs, stage files, targets, warnings) as `toolchain.build_one.summary_of` gives them."""
     from pathlib import Path
 
     from .cache import Cache, hash_deps
 
-    deps = [os.path.abspath(d) for d in bundle.dependencies]
+    source, programs, n_files, targets, warnings = summary
+    deps = [os.path.abspath(d) for d in dependencies]
     ck = Cache.content_key(ik, hash_deps(deps, Path("/"), {}))
-    n_files = sum(len(s) for p in bundle.programs.values() for s in p.outputs.values())
-    targets = sorted({t for p in bundle.programs.values() for t in p.outputs})
     try:
-        cache.put(ck, files, {"programs": len(bundle.programs), "deps": deps,
-                              "summary": [bundle.source, len(bundle.programs), n_files, targets],
-                              "warnings": [str(w) for w in bundle.warnings]})
+        cache.put(ck, files, {"programs": programs, "deps": deps,
+                              "summary": [source, programs, n_files, sorted(targets)],
+                              "warnings": [str(w) for w in warnings]})
         cache.write_deps(ik, deps)
     except OSError:
         pass  # a cache that cannot be written only costs the next compile its hit

@@ -336,26 +336,31 @@ def run(args: argparse.Namespace) -> int:
         if code is not None:
             return code
     # no warm server: compile here (isolated in a worker; in a server's fork, the fork is the isolation)
-    from ..build_one import compile_to_dir, compile_to_file, start_compile_worker
+    from ..build_one import compile_outputs_to_dir, compile_to_dir, compile_to_file, start_compile_worker
 
     if daemon is not None:
         daemon.announce(sources)
     isolate = daemon is None or not daemon.serving()
-    # the worker forks first: it builds glslang's hub tables and imports the compiler while this process
-    # builds the options, reads the target profiles and starts the checker
-    worker = start_compile_worker(sources) if isolate else None
-    try:
-        from ..options import CompileOptions
+    if isolate and not single and not args.keep_going:
+        # the one-shot compile: the checker and the worker fork now; the worker compiles, checks and lays
+        # out the files, this process writes them (it never loads the compiler's classes)
+        summary = compile_outputs_to_dir(sources, out, options, depfile=depfile, codegen=codegen, cache=cached)
+    else:
+        # the worker forks first: it builds glslang's hub tables and imports the compiler while this
+        # process builds the options, reads the target profiles and starts the checker
+        worker = start_compile_worker(sources) if isolate else None
+        try:
+            from ..options import CompileOptions
 
-        if single:
-            summary = compile_to_file(sources, out, CompileOptions(**options), depfile=depfile, isolate=isolate,
-                                      worker=worker)
-        else:
-            summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=depfile, isolate=isolate,
-                                     codegen=codegen, cache=cached, worker=worker)
-    finally:
-        if worker is not None:
-            worker.stop()  # (it has its stop already when it took the compile)
+            if single:
+                summary = compile_to_file(sources, out, CompileOptions(**options), depfile=depfile,
+                                          isolate=isolate, worker=worker)
+            else:
+                summary = compile_to_dir(sources, out, CompileOptions(**options), depfile=depfile,
+                                         isolate=isolate, codegen=codegen, cache=cached, worker=worker)
+        finally:
+            if worker is not None:
+                worker.stop()  # (it has its stop already when it took the compile)
     if use_daemon:
         daemon.spawn()  # leave one for the next call
     if not args.quiet:
