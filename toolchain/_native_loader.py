@@ -9,7 +9,10 @@ becomes a `NativeError` naming the library, never a traceback."""
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Any, Callable
+
+TYPE_CHECKING = False  # (typing only for type checkers: a compile worker imports this first thing)
+if TYPE_CHECKING:
+    from typing import Any, Callable
 
 LIBRARY_OF = {
     "glsl_to_spirv": "glslang", "glsl_check": "glslang", "hlsl_to_spirv": "glslang",

@@ -7,7 +7,10 @@ import json
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+
+TYPE_CHECKING = False  # (typing only for type checkers: ~4 ms of every compile worker's imports)
+if TYPE_CHECKING:
+    from typing import Any
 
 from .atomic import atomic_dir
 
@@ -29,6 +32,8 @@ def descriptor_file(program: str, api: str) -> str:
 
 @dataclass
 class StageOutput:
+    """One stage of one target: its code and where it goes."""
+
     target: str
     stage: str
     code: str | bytes
@@ -38,6 +43,8 @@ class StageOutput:
 
 @dataclass
 class ProgramBundle:
+    """One program's outputs, reflection, descriptors and warnings."""
+
     name: str
     reflection: dict = field(default_factory=dict)
     outputs: dict[str, dict[str, StageOutput]] = field(default_factory=dict)  # target -> stage -> output
@@ -47,6 +54,8 @@ class ProgramBundle:
 
 @dataclass
 class Bundle:
+    """A whole compile: every program of the source, for every target asked for."""
+
     source: str
     module: str
     programs: dict[str, ProgramBundle]

@@ -5,7 +5,10 @@ from __future__ import annotations
 import importlib
 from dataclasses import dataclass, field
 from types import ModuleType
-from typing import Any
+
+TYPE_CHECKING = False  # (typing only for type checkers: ~4 ms of every compile worker's imports)
+if TYPE_CHECKING:
+    from typing import Any
 
 
 @dataclass
@@ -24,6 +27,8 @@ class EmitRequest:
 
 @dataclass
 class Emitted:
+    """What an emitter returns for one stage."""
+
     code: str | bytes
     entry: str
     notes: list[str] = field(default_factory=list)

@@ -54,6 +54,8 @@ _IDENT_RE = re.compile(r"[A-Za-z_]\w*\Z")
 
 @dataclass
 class _Tag:
+    """One @tag on a line: its name, column and arguments."""
+
     name: str
     col: int  # column of '@'
     args: list[tuple[str, int]]  # (token, column)
@@ -62,6 +64,8 @@ class _Tag:
 
 @dataclass
 class _Line:
+    """One line of expanded source text and the file line it came from."""
+
     text: str
     origin: tuple[str, int]
     tag: _Tag | None = None
@@ -195,6 +199,8 @@ class _Flattener:
 
 @dataclass
 class _Snippet:
+    """One @vs/@fs/@cs/@block body being collected."""
+
     kind: str  # "vs" | "fs" | "cs" | "block"
     name: str
     file: str
@@ -206,6 +212,8 @@ class _Snippet:
 
 @dataclass
 class _Program:
+    """One @program line: its name, place and stages."""
+
     name: str
     file: str
     line: int

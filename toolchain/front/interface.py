@@ -33,6 +33,8 @@ _MAT_RE = re.compile(r"(d?)mat([234])(?:x([234]))?\Z")
 
 @dataclass
 class _Decl:
+    """One stage-interface declaration (a variable or a block) found by the scan."""
+
     storage: str  # "in" | "out"
     key: tuple[str, str]  # ("var", name) | ("block", block name)
     name: str  # variable or block name, for messages

@@ -8,7 +8,9 @@ by the time and memory budget of the compile worker, `toolchain/pool.py`.)"""
 from __future__ import annotations
 
 import re
-from typing import Callable
+TYPE_CHECKING = False  # (typing only for type checkers: ~4 ms of every compile worker's imports)
+if TYPE_CHECKING:
+    from typing import Callable
 
 from ..errors import error
 
@@ -21,28 +23,38 @@ MAX_ARRAY_ELEMENTS = 1 << 20  # elements of one fixed-size array (all dimensions
 MAX_NESTING = 256  # nested braces in a GLSL stage; nested { ( [ in a WGSL module
 MAX_STATEMENT_OPERATORS = 2000  # binary operators in one WGSL statement (naga recurses on each)
 
-Locate = Callable[[int], tuple[str, int, int]]
+Locate = "Callable[[int], tuple[str, int, int]]"  # (an annotation: where in the file an offset is)
 
-_COMMENT_RE = re.compile(r"//[^\n]*|/\*.*?(?:\*/|\Z)", re.S)
+
+
+def _lazy(pattern: str, flags: int = 0):
+    """A pattern compiled on its first use: most sources never reach the close looks below (a GLSL
+    source without a large or multi-dimensional array needs none of these; ~2 ms of a worker's imports)."""
+    from functools import cache
+
+    return cache(lambda: re.compile(pattern, flags))
+
+
+_COMMENT_RE = _lazy(r"//[^\n]*|/\*.*?(?:\*/|\Z)", re.S)
 _INT = r"(?:0[xX][0-9a-fA-F]+|\d+)"
 _DIMS = rf"(?:\[\s*{_INT}\s*[uU]?\s*\]\s*)+"
-_GLSL_ARRAY_RE = re.compile(rf"\b([A-Za-z_]\w*)\s*(?:{_DIMS})?\s+([A-Za-z_]\w*)\s*({_DIMS})|"
-                            rf"\b([A-Za-z_]\w*)\s*({_DIMS})\s*[A-Za-z_]")
+_GLSL_ARRAY_RE = _lazy(rf"\b([A-Za-z_]\w*)\s*(?:{_DIMS})?\s+([A-Za-z_]\w*)\s*({_DIMS})|"
+                       rf"\b([A-Za-z_]\w*)\s*({_DIMS})\s*[A-Za-z_]")
 _NOT_TYPES = {"return", "else", "case", "do"}
-_DIM_RE = re.compile(_INT)
-_WGSL_ARRAY_RE = re.compile(rf"\barray\s*<[^;{{}}]*?,\s*({_INT})[iu]?\s*>")
-_NEST_RE = re.compile(r"[{}()\[\]]")
-_WGSL_OPERATOR_RE = re.compile(r"[;{}]|&&|\|\||<<|>>|[-+*/%&|^]|[<>]=?|[!=]=")
+_DIM_RE = _lazy(_INT)
+_WGSL_ARRAY_RE = _lazy(rf"\barray\s*<[^;{{}}]*?,\s*({_INT})[iu]?\s*>")
+_NEST_RE = _lazy(r"[{}()\[\]]")
+_WGSL_OPERATOR_RE = _lazy(r"[;{}]|&&|\|\||<<|>>|[-+*/%&|^]|[<>]=?|[!=]=")
 
 
 def blank_comments(text: str) -> str:
     """`text` with comments replaced by spaces (newlines kept, so every offset still points home)."""
-    return _COMMENT_RE.sub(lambda m: "".join(c if c == "\n" else " " for c in m.group(0)), text)
+    return _COMMENT_RE().sub(lambda m: "".join(c if c == "\n" else " " for c in m.group(0)), text)
 
 
 def _elements(dims: str) -> int:
     n = 1
-    for m in _DIM_RE.finditer(dims):
+    for m in _DIM_RE().finditer(dims):
         n *= int(m.group(0), 0)
     return n
 
@@ -53,7 +65,7 @@ def _too_large(n: int) -> str:
 
 def _nesting(code: str, locate: Locate, start: int = 0) -> None:
     depth = 0
-    for m in _NEST_RE.finditer(code, start):
+    for m in _NEST_RE().finditer(code, start):
         if m.group(0) in "{([":
             depth += 1
             if depth > MAX_NESTING:
@@ -78,7 +90,7 @@ def check_glsl(text: str, locate: Locate, start: int = 0) -> None:
         b = min(ends) if ends else len(text)
         done = b
         code = blank_comments(text[a:b])
-        for m in _GLSL_ARRAY_RE.finditer(code):
+        for m in _GLSL_ARRAY_RE().finditer(code):
             if m.group(3) is not None:
                 if m.group(1) in _NOT_TYPES:
                     continue
@@ -92,13 +104,13 @@ def check_glsl(text: str, locate: Locate, start: int = 0) -> None:
 def check_wgsl(text: str, locate: Locate) -> None:
     """Array sizes, nesting and statement length of WGSL `text`."""
     code = blank_comments(text)
-    for m in _WGSL_ARRAY_RE.finditer(code):
+    for m in _WGSL_ARRAY_RE().finditer(code):
         n = int(m.group(1), 0)
         if n > MAX_ARRAY_ELEMENTS:
             raise error(*locate(m.start(1)), _too_large(n))
     _nesting(code, locate)
     count, first = 0, 0
-    for m in _WGSL_OPERATOR_RE.finditer(code):
+    for m in _WGSL_OPERATOR_RE().finditer(code):
         if m.group(0) in ";{}":
             count = 0
             continue

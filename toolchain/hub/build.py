@@ -7,7 +7,6 @@ the optimizer, and program reflection (toolchain.hub.program).
 from __future__ import annotations
 
 import re
-from typing import TYPE_CHECKING
 
 from .._native_loader import native
 from ..errors import Diagnostic, PrismError, error
@@ -21,6 +20,7 @@ from .sample_mask import array_sample_mask
 from .spaces import SAMPLER_BINDING_BASE, SPACE, SPACE_LIMIT
 from .spirv import Module, Op
 
+TYPE_CHECKING = False  # (not typing's: ~4 ms of every compile worker's imports)
 if TYPE_CHECKING:
     from ..options import CompileOptions
 

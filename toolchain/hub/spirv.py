@@ -52,6 +52,8 @@ _POINTER_USES = {
 
 @dataclass
 class Instruction:
+    """One SPIR-V instruction: opcode and operand words."""
+
     opcode: int
     operands: list[int]
 

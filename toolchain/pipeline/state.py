@@ -65,12 +65,16 @@ def format_size(fmt: str) -> int:
 
 @dataclass(frozen=True)
 class Blend:
+    """A blend state: colour and alpha (src factor, dst factor, op)."""
+
     color: tuple[str, str, str]  # (src factor, dst factor, op), WebGPU spellings
     alpha: tuple[str, str, str]
 
 
 @dataclass
 class Attribute:
+    """One vertex attribute of the pipeline state."""
+
     name: str
     location: int
     format: str  # WebGPU vertex format
@@ -82,6 +86,8 @@ class Attribute:
 
 @dataclass
 class VertexBuffer:
+    """One vertex buffer layout of the pipeline state."""
+
     index: int
     step: str = "vertex"  # vertex | instance
     stride: int = 0
@@ -90,6 +96,8 @@ class VertexBuffer:
 
 @dataclass
 class ColorTarget:
+    """One colour attachment of the pipeline state."""
+
     location: int
     format: str
     blend: Blend | None

@@ -39,6 +39,8 @@ class MslSourceError(ValueError):
 
 @dataclass
 class Prepared:
+    """An MSL stage made ready for the harness, and where its text was changed."""
+
     text: str
     inserts: dict[int, list[int]] = field(default_factory=dict)  # line -> emitted columns (1-based) of inserted 'f's
 
@@ -94,6 +96,8 @@ def prepare(text: str) -> Prepared:
 # ---------------------------------------------------------------- interface
 @dataclass
 class Member:
+    """One member of an MSL struct."""
+
     type: str
     name: str
     attrs: list[str]
@@ -118,6 +122,8 @@ class Member:
 
 @dataclass
 class Interface:
+    """An MSL entry point's interface structs."""
+
     stage: str                   # vertex | fragment
     entry: str
     returns: str                 # the return type's name (main0_out) or "void"
