@@ -83,7 +83,9 @@ for name in ("isolated_compile_job", "outputs_job"):  # (the one-shot CLI's job;
     setattr(bo, name, job)
 real_head = bo.warm_hub
 def head(*a, **k):
-    ROLE[os.getpid()] = "worker"; log("worker starts"); return real_head(*a, **k)
+    if not bo._warming:  # (the job calls it again: a no-op then)
+        ROLE[os.getpid()] = "worker"; log("worker starts")
+    return real_head(*a, **k)
 bo.warm_hub = head
 real_checker = gc._checker
 def checker(*a, **k):

@@ -309,11 +309,12 @@ sys.exit(rc)
 """
 # never imported by that parent (each made lazy for it; a regression brings back its milliseconds)
 NOT_IN_THE_PARENT = {"multiprocessing", "tomllib", "dataclasses", "inspect", "socket", "ctypes", "typing",
-                     "pickle", "toolchain.compiler", "toolchain.bundle", "toolchain.front", "toolchain.hub",
-                     "toolchain.options", "toolchain.targets", "toolchain.daemon", "toolchain.build.cache",
-                     "toolchain.back.msl", "toolchain._native", "toolchain._native_loader"}
-# not before the worker forks (the parent loads these only to write the outputs)
-NOT_BEFORE_THE_FORK = NOT_IN_THE_PARENT | {"pathlib", "json", "hashlib", "tempfile", "subprocess"}
+                     "pickle", "pathlib", "tempfile", "json", "hashlib", "subprocess", "toolchain.compiler",
+                     "toolchain.bundle", "toolchain.front", "toolchain.hub", "toolchain.options",
+                     "toolchain.targets", "toolchain.daemon", "toolchain.build.cache", "toolchain.back.msl",
+                     "toolchain._native", "toolchain._native_loader"}
+# not before the worker forks either (the parent writes the outputs with these)
+NOT_BEFORE_THE_FORK = NOT_IN_THE_PARENT | {"toolchain.atomic"}
 
 
 def _loaded(modules: list[str], names: set[str]) -> list[str]:
@@ -339,7 +340,7 @@ def test_the_one_shot_compiles_parent_stays_light(tmp_path):
 
 
 def test_the_light_parent_check_sees_a_heavy_import():
-    assert _loaded(["json", "dataclasses", "toolchain.front.model", "toolchain.cli"], NOT_IN_THE_PARENT) == \
+    assert _loaded(["re", "dataclasses", "toolchain.front.model", "toolchain.cli"], NOT_IN_THE_PARENT) == \
         ["dataclasses", "toolchain.front.model"]
 
 

@@ -10,7 +10,7 @@ import os
 import stat
 from contextlib import contextmanager
 
-TYPE_CHECKING = False  # (the checks run before a compile's worker forks: pathlib, tempfile load when writing)
+TYPE_CHECKING = False  # (the one-shot compile's parent checks and writes its outputs without pathlib, tempfile)
 if TYPE_CHECKING:
     from collections.abc import Iterator
     from pathlib import Path
@@ -78,21 +78,56 @@ def check_replaceable(target: str | os.PathLike) -> None:
                                        f"marker): choose a new or empty directory")
 
 
-def mkdtemp_beside(target: Path, prefix: str) -> Path:
-    """A new directory beside `target`, with the umask's permissions."""
-    import tempfile
-    from pathlib import Path
+def posix_path(path: str | os.PathLike) -> str:
+    """`str(pathlib.PurePosixPath(path))` without pathlib (the one-shot compile's parent writes its
+    outputs without importing it): repeated slashes and `.` parts dropped, `..` kept."""
+    text = os.fspath(path)
+    root = "//" if text.startswith("//") and not text.startswith("///") else "/" if text.startswith("/") else ""
+    parts = [p for p in text.split("/") if p and p != "."]
+    return root + "/".join(parts) if root or parts else "."
 
-    parent = target.parent if str(target.parent) else Path(".")
-    parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=prefix, dir=parent))
+
+def _split(path: str) -> tuple[str, str]:
+    """(parent, name) of a `posix_path`, as PurePosixPath's `parent` and `name`."""
+    root = "//" if path.startswith("//") and not path.startswith("///") else "/" if path.startswith("/") else ""
+    rest = path[len(root):]
+    if not rest or path == ".":
+        return path, ""
+    head, _, name = rest.rpartition("/")
+    return root + head if head else root or ".", name
+
+
+def _mkdtemp(parent: str, prefix: str) -> str:
+    """`tempfile.mkdtemp(prefix=prefix, dir=parent)` (mode 0700, a fresh random name) without its
+    imports."""
+    for _ in range(10000):
+        path = os.path.join(parent, prefix + os.urandom(6).hex())
+        try:
+            os.mkdir(path, 0o700)
+        except FileExistsError:
+            continue
+        return path
+    raise FileExistsError(17, "No usable temporary directory name found")
+
+
+def _mkdtemp_beside(target: str, prefix: str) -> str:
+    parent = _split(target)[0]
+    os.makedirs(parent, exist_ok=True)
+    tmp = _mkdtemp(parent, prefix)
     os.chmod(tmp, 0o777 & ~current_umask())
     return tmp
 
 
-def mark(directory: Path) -> None:
+def mkdtemp_beside(target: Path, prefix: str) -> Path:
+    """A new directory beside `target`, with the umask's permissions."""
+    from pathlib import Path
+
+    return Path(_mkdtemp_beside(posix_path(target), prefix))
+
+
+def mark(directory: str | os.PathLike) -> None:
     """Write the marker that makes `directory` Prism's to replace."""
-    with open(directory / MARKER, "wb") as f:
+    with open(os.path.join(directory, MARKER), "wb") as f:
         f.write(MARKER_TEXT)
 
 
@@ -101,13 +136,21 @@ def atomic_dir(target: str | os.PathLike) -> Iterator[Path]:
     """Yield a fresh temporary directory beside `target`; on success it replaces `target`
     (an existing directory is swapped out and removed), on failure it is deleted and `target`
     is untouched. `target` must be replaceable (`check_replaceable`)."""
-    import shutil
     from pathlib import Path
 
-    target = Path(target)
+    with atomic_dir_path(target) as tmp:
+        yield Path(tmp)
+
+
+@contextmanager
+def atomic_dir_path(target: str | os.PathLike) -> Iterator[str]:
+    """`atomic_dir`, the temporary directory as a str (no pathlib)."""
+    import shutil
+
+    target = posix_path(target)
     check_replaceable(target)
-    parent = target.parent if str(target.parent) else Path(".")
-    tmp = mkdtemp_beside(target, f".{target.name}.tmp-")
+    parent, name = _split(target)
+    tmp = _mkdtemp_beside(target, f".{name}.tmp-")
     try:
         mark(tmp)
         yield tmp
@@ -121,7 +164,7 @@ def atomic_dir(target: str | os.PathLike) -> Iterator[Path]:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     if os.path.lexists(target):
-        old = parent / f".{target.name}.old-{os.getpid()}"
+        old = os.path.join(parent, f".{name}.old-{os.getpid()}")
         os.replace(target, old)
     try:
         os.replace(tmp, target)

@@ -336,13 +336,16 @@ def codegen_files(bundle, kinds) -> dict[str, bytes]:
 
 def write_files(out_dir: str, files: dict[str, bytes]) -> None:
     """Write an artifact directory atomically (a temporary sibling, then rename)."""
-    from .atomic import atomic_dir
+    from .atomic import atomic_dir_path
 
-    with atomic_dir(out_dir) as tmp:
+    with atomic_dir_path(out_dir) as tmp:
         for rel, data in files.items():
-            path = tmp / rel
-            path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_bytes(data)
+            path = os.path.join(tmp, rel)
+            parent = os.path.dirname(path)
+            if parent != tmp:
+                os.makedirs(parent, exist_ok=True)
+            with open(path, "wb") as f:
+                f.write(data)
 
 
 def check_outputs(out_dir: str, depfile: str | None, *, single_file: bool = False) -> None:

@@ -95,10 +95,10 @@ def find(sources: list[str], options: dict, codegen) -> tuple[tuple[str, str] | 
 def summary_line(source: str, programs: int, stage_files: int, targets, out_dir: str, warnings=()) -> str:
     """What `prism compile` prints (the same for a compile and a cache hit): its located warnings (a dropped
     gl_PointSize write, ...), then one line."""
-    from pathlib import Path
+    from ..atomic import posix_path  # (str(Path(out_dir)), without pathlib)
 
     return "".join(f"{w}\n" for w in warnings) + f"prism: {source}: {programs} program(s), {stage_files} stage files " \
-           f"({', '.join(sorted(targets))}) -> {Path(out_dir)}"
+           f"({', '.join(sorted(targets))}) -> {posix_path(out_dir)}"
 
 
 def lookup(cache: Cache, ik: str) -> dict | None:
