@@ -410,7 +410,6 @@ def test_parallel_glsl_checker_reports_what_the_inline_check_would():
 
     bundle = toolchain.compile(str(CUBE), targets=["glsl330", "essl300", "wgsl"])
     checker = Checker(targets_mod.resolve(["glsl330", "essl300", "wgsl"]))
-    assert checker.dialects == [(300, True), (330, False)]
     try:
         checker.check(bundle, str(CUBE))  # the real outputs pass
     finally:

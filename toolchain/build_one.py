@@ -75,9 +75,13 @@ def hub_stages(sources: list[str]) -> tuple[str, ...]:
 
 
 def isolated_compile_job(sources: list[str], options) -> object:
-    """`compile_job` in a fresh worker: glslang builds the hub's built-in table on a thread (the GIL
-    released) while Python imports the compiler, so the two overlap. The imports wait until the thread
-    has loaded the native core and is about to enter glslang (else it waits for the GIL behind them)."""
+    """`compile_job` in a fresh worker that runs only this job, with glslang's one-shot built-in tables:
+    each GLSL parse gets a table of only the built-in functions its shader names, ~1/8 of the set-up of
+    the shared table, which pays only over many parses (native/vendor/glslang-sys/PRISM_PATCHES.md,
+    patch 4). What is left of that set-up, the dialect's built-in texts, glslang makes on a thread (the
+    GIL released) while Python imports the compiler, so the two overlap. The imports wait until the
+    thread has loaded the native core and is about to enter glslang (else it waits for the GIL behind
+    them)."""
     import threading
 
     version = hub_dialect(sources)
@@ -86,14 +90,11 @@ def isolated_compile_job(sources: list[str], options) -> object:
 
         entering = threading.Event()
 
-        stages = hub_stages(sources)
-
         def warm() -> None:
             try:
-                native()
+                native().glslang_one_shot(True)
                 entering.set()
-                for stage in stages:
-                    warm_glslang(version, vulkan=True, stage=stage)
+                warm_glslang(version, vulkan=True)  # (the texts are the dialect's: one stage makes them)
             except BaseException:  # noqa: BLE001 - only a head start: the compile itself reports any failure
                 pass
             finally:

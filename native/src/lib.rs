@@ -82,6 +82,25 @@ unsafe extern "C" {
     fn glslang_get_version(version: *mut GlslangVersion);
     fn spvSoftwareVersionString() -> *const std::os::raw::c_char;
     fn spvc_get_version(major: *mut u32, minor: *mut u32, patch: *mut u32);
+    // the vendored glslang's switch (native/vendor/glslang-sys/PRISM_PATCHES.md, patch 4)
+    fn prism_glslang_one_shot_builtins(on: std::os::raw::c_int, limit: std::os::raw::c_int);
+    fn prism_glslang_one_shot_tables() -> std::os::raw::c_int;
+}
+
+/// Switch glslang's one-shot built-in tables on or off for this process (off by default). On, a GLSL
+/// parse in a dialect and stage whose shared built-in table is not built yet gets a table of its own
+/// with only the built-in functions the shader names (the same parse, a fraction of the set-up: for a
+/// process that parses a few shaders and exits); off, the first parse builds the shared table that
+/// every later parse reuses. `limit`: one-shot tables per dialect and stage before a parse builds the
+/// shared one (a shared table costs about eight one-shot ones). Returns how many one-shot tables this
+/// process has built so far.
+#[pyfunction]
+#[pyo3(signature = (on, limit=3))]
+fn glslang_one_shot(on: bool, limit: u16) -> i32 {
+    unsafe {
+        prism_glslang_one_shot_builtins(on as std::os::raw::c_int, limit as std::os::raw::c_int);
+        prism_glslang_one_shot_tables()
+    }
 }
 
 /// Versions of Prism's native core and of every linked library (the libraries' own version strings,
@@ -818,6 +837,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("NativeError", m.py().get_type::<NativeError>())?;
     m.add_function(wrap_pyfunction!(versions, m)?)?;
     m.add_function(wrap_pyfunction!(glsl_to_spirv, m)?)?;
+    m.add_function(wrap_pyfunction!(glslang_one_shot, m)?)?;
     m.add_function(wrap_pyfunction!(hlsl_to_spirv, m)?)?;
     m.add_function(wrap_pyfunction!(glsl_check, m)?)?;
     m.add_function(wrap_pyfunction!(spirv_validate, m)?)?;

@@ -1,10 +1,10 @@
 """The glslang re-parse of emitted GLSL/ESSL and HLSL, run in a process of its own beside the compile.
 
-glslang builds a built-in symbol table per dialect on first use (~100 ms for GL 450, ~20 ms for
-330, ~7 ms for 300 es, ~25 ms for its HLSL front end here), and the hub's Vulkan 450 table is another.
-A one-shot `prism compile` forks this checker beside the compile worker: it builds the GL and HLSL
-tables on the second core while the worker builds the Vulkan one and compiles, then re-parses the
-outputs it is sent. Results are exactly those of the in-line checks (the emitters' own, which a compile
+A one-shot `prism compile` forks this checker beside the compile worker. Its GL/ES re-parses use
+glslang's one-shot tables (each parse a table of only the built-in functions its source names:
+native/vendor/glslang-sys/PRISM_PATCHES.md, patch 4), a few ms each, not the ~80 ms of GL 450's shared
+table; it makes those dialects' built-in texts (most of a one-shot table's cost) and the HLSL front
+end's tables on the second core while the worker compiles, then re-parses the outputs it is sent. Results are exactly those of the in-line checks (the emitters' own, which a compile
 without a checker runs: `CompileOptions.defer_glsl_checks` says the caller runs them here instead).
 """
 from __future__ import annotations
@@ -28,10 +28,14 @@ def _checker(conn, dialects: list[tuple[int, bool]], hlsl: bool, stages: tuple[s
     from .._native_loader import native, warm_glslang
 
     n = native()
-    for stage in stages:  # warm: build each dialect's built-in symbol tables now
-        for version, es in dialects:
-            warm_glslang(version, es, stage=stage)
-        if hlsl:
+    # the GL/ES re-parses (one per dialect and stage) use glslang's one-shot tables (PRISM_PATCHES.md,
+    # patch 4: ~1/8 of a shared table's set-up), the dialects' texts made now; the HLSL front end has
+    # none: its tables are built now
+    n.glslang_one_shot(True)
+    for version, es in dialects:
+        warm_glslang(version, es)
+    if hlsl:
+        for stage in stages:
             warm_glslang(hlsl=True, stage=stage)
     try:
         items = conn.recv()
@@ -53,8 +57,9 @@ def _reparse(n, emitter: str, code: str, stage: str, entry: str) -> str | None:
 
 
 class Checker:
-    """A forked checker process for the GLSL dialects and HLSL of `targets` (Target profiles); it builds
-    their glslang tables for `stages` (of `toolchain._native_loader.WARM_STAGES`) ahead."""
+    """A forked checker process for the GLSL dialects and HLSL of `targets` (Target profiles); it makes
+    the dialects' glslang built-in texts and the HLSL front end's tables for `stages` (of
+    `toolchain._native_loader.WARM_STAGES`) ahead."""
 
     def __init__(self, targets, stages: tuple[str, ...] = ("vertex",)):
         gl = [t for t in targets if t.emitter == GL_EMITTER]
