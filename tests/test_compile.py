@@ -425,6 +425,40 @@ def test_parallel_glsl_checker_reports_what_the_inline_check_would():
     assert d.file.endswith("cube.glsl") and "glslang rejected the emitted essl300 fragment code" in d.message
 
 
+def test_the_isolated_compile_streams_its_outputs_to_the_checker_as_it_emits_them(monkeypatch):
+    """The one-shot compile's worker sends each GLSL/HLSL target's outputs to the checker as soon as it has
+    emitted them (the re-parse overlaps the rest of the compile): a rejected output is still reported
+    as the in-line check words it, at the user's file, and nothing waits for the parent to send."""
+    from toolchain import build_one
+    from toolchain.back import glsl_check, spirv_cross_glsl
+    from toolchain.errors import PrismError
+
+    sent = []
+    real_emit, real_send = spirv_cross_glsl.emit, glsl_check.Checker.send
+
+    def broken(req):  # (runs in the forked worker)
+        out = real_emit(req)
+        if req.target.name == "essl300" and req.stage == "fragment":
+            out.code += "\nthis is not glsl;\n"
+        return out
+
+    def send(self, bundle):
+        sent.append(self.streaming)
+        return real_send(self, bundle)
+
+    monkeypatch.setattr(spirv_cross_glsl, "emit", broken)
+    monkeypatch.setattr(glsl_check.Checker, "send", send)
+    options = toolchain.CompileOptions(targets=["glsl330", "essl300", "wgsl"])
+    with pytest.raises(PrismError) as ei:
+        build_one.compile_bundle([str(CUBE)], options, isolate=True)
+    d = ei.value.diagnostics[0]
+    assert d.file.endswith("cube.glsl") and "glslang rejected the emitted essl300 fragment code" in d.message
+    assert sent == [True] and glsl_check._streaming is None  # streamed by the worker; reset once closed
+    monkeypatch.setattr(spirv_cross_glsl, "emit", real_emit)
+    bundle = build_one.compile_bundle([str(CUBE)], options, isolate=True)  # the real outputs pass
+    assert set(bundle.programs["cube"].outputs) == {"glsl330", "essl300", "wgsl"}
+
+
 def test_parallel_checker_reparses_hlsl_as_the_inline_check_would():
     """The checker process also re-parses HLSL outputs (glslang's HLSL front end), with the emitter's words."""
     from toolchain import targets as targets_mod

@@ -102,7 +102,12 @@ def isolated_compile_job(sources: list[str], options) -> object:
 
         threading.Thread(target=warm, daemon=True).start()
         entering.wait()
-    return compile_job(sources, options)
+    try:
+        return compile_job(sources, options)
+    finally:
+        if options.defer_glsl_checks:  # (the checker forked beside this worker has had every output)
+            from .back.glsl_check import stream_end
+            stream_end()
 
 
 def compile_bundle(sources: list[str], options, *, isolate: bool = False, beside_check=None):
@@ -123,6 +128,7 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False, beside
     # The GLSL/HLSL re-parse runs in a second process, its tables built while the compile worker runs.
     checker = Checker(targets_mod.resolve(options.targets), stages=hub_stages(sources))
     deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
+    checker.stream_from_fork()  # the worker sends its outputs to the checker as it emits them
     jobs = run_jobs(isolated_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
                     describe=lambda key: ", ".join(key))
     try:

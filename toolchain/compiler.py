@@ -110,6 +110,9 @@ def _compile_program(unit: SourceUnit, prog: ProgramSource, targets: list, optio
         for t in group:
             t0 = time.perf_counter()
             _emit_target(unit, prog, t, hub, reflection, options, bundle)
+            if options.defer_glsl_checks:  # a checker beside this worker re-parses them now
+                from .back.glsl_check import stream
+                stream(prog.name, t.name, bundle.outputs.get(t.name, {}))
             timings["targets"][t.name] += (time.perf_counter() - t0) * 1000.0
         if not bundle.reflection:
             bundle.reflection = reflection

@@ -37,12 +37,38 @@ def _checker(conn, dialects: list[tuple[int, bool]], hlsl: bool, stages: tuple[s
     if hlsl:
         for stage in stages:
             warm_glslang(hlsl=True, stage=stage)
-    try:
-        items = conn.recv()
-    except EOFError:
-        return
-    conn.send([(key, _reparse(n, emitter, code, stage, entry)) for key, emitter, code, stage, entry in items])
+    answers = []
+    while True:  # batches of items, as they are emitted; None ends them
+        try:
+            items = conn.recv()
+        except EOFError:
+            return
+        if items is None:
+            break
+        answers += [(key, _reparse(n, emitter, code, stage, entry)) for key, emitter, code, stage, entry in items]
+    conn.send(answers)
     os._exit(0)  # nothing is left to do or flush: exit now, while `prism compile` writes its outputs
+
+
+# In a compile worker forked beside a Checker that `stream_from_fork` set: where the worker's outputs go.
+_streaming: Checker | None = None
+
+
+def stream(prog: str, target: str, outputs: dict) -> None:
+    """In a compile worker forked beside a streaming Checker: send the GLSL/HLSL outputs of `target` for
+    program `prog` ({stage: StageOutput}, complete) to the checker now, so that their re-parse overlaps
+    the rest of the compile. Nothing elsewhere."""
+    checker = _streaming
+    if checker is not None and target in checker.emitters:
+        emitter = checker.emitters[target]
+        checker.conn.send([((prog, target, stage), emitter, out.code, stage, out.entry)
+                           for stage, out in outputs.items()])
+
+
+def stream_end() -> None:
+    """In that worker, once the compile is over (done or failed): no more outputs come."""
+    if _streaming is not None:
+        _streaming.conn.send(None)
 
 
 def _reparse(n, emitter: str, code: str, stage: str, entry: str) -> str | None:
@@ -72,7 +98,7 @@ class Checker:
         self.hlsl = any(t.emitter == HLSL_EMITTER for t in targets)
         self.emitters = {t.name: t.emitter for t in targets if t.emitter in (GL_EMITTER, HLSL_EMITTER)}
         self.proc = None
-        self.sent = self.answered = False
+        self.sent = self.answered = self.streaming = False
         if self.emitters:
             ctx = mp.get_context("fork")
             self.conn, child = ctx.Pipe()
@@ -85,14 +111,23 @@ class Checker:
         self.send(bundle)
         self.answer(bundle, source)
 
+    def stream_from_fork(self) -> None:
+        """Let the compile worker forked next send its outputs here itself, target by target as it emits
+        them (`stream`, `stream_end`: the re-parse overlaps the rest of the compile); `send` then only
+        marks them sent. Until `close`."""
+        global _streaming
+        if self.proc is not None:
+            _streaming, self.streaming = self, True
+
     def send(self, bundle) -> None:
         """Start the re-parse of `bundle`'s GLSL and HLSL outputs (`answer` waits for it)."""
         if self.proc is None:
             return
-        items = [((prog, t, stage), self.emitters[t], out.code, stage, out.entry)
-                 for prog, pb in bundle.programs.items() for t, stages in pb.outputs.items()
-                 if t in self.emitters for stage, out in stages.items()]
-        self.conn.send(items)
+        if not self.streaming:
+            self.conn.send([((prog, t, stage), self.emitters[t], out.code, stage, out.entry)
+                            for prog, pb in bundle.programs.items() for t, stages in pb.outputs.items()
+                            if t in self.emitters for stage, out in stages.items()])
+            self.conn.send(None)
         self.sent = True
 
     def answer(self, bundle, source: str) -> None:
@@ -106,7 +141,7 @@ class Checker:
         answers = self.conn.recv()
         self.answered = True
         for (prog, t, stage), problem in answers:
-            if problem:
+            if problem and stage in bundle.programs[prog].outputs.get(t, {}):  # (streamed: still in the bundle)
                 st = bundle.unit.program(prog).stages[stage] if bundle.unit else None
                 file, line = (st.file, st.origin(1)[1]) if st else (source, 0)
                 raise error(file, line, 1, f"target {t} ({stage}): {self._words(t, stage, problem)}")
@@ -121,6 +156,9 @@ class Checker:
         return rejected(target, stage, problem)
 
     def close(self) -> None:
+        global _streaming
+        if _streaming is self:
+            _streaming = None
         if self.proc is not None:
             self.conn.close()
             if not self.sent:  # it waits for items on a pipe whose other end it inherited itself: no EOF comes
