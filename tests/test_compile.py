@@ -426,6 +426,44 @@ def test_parallel_glsl_checker_reports_what_the_inline_check_would():
     assert d.file.endswith("cube.glsl") and "glslang rejected the emitted essl300 fragment code" in d.message
 
 
+def test_the_one_shot_worker_streams_each_targets_outputs_to_the_checker(monkeypatch, tmp_path):
+    """The one-shot compile's worker sends each GLSL/HLSL target's outputs to the checker as soon as it has
+    emitted them (the re-parse overlaps the rest of the compile): one batch per re-parsed target, and a
+    rejected output is still reported as the in-line check words it, at the user's file."""
+    from toolchain import build_one
+    from toolchain.back import glsl_check, spirv_cross_glsl
+    from toolchain.errors import PrismError
+
+    log = tmp_path / "streamed"
+    real_emit, real_stream = spirv_cross_glsl.emit, glsl_check.stream
+
+    def broken(req):  # (these run in the forked worker)
+        out = real_emit(req)
+        if req.target.name == "essl300" and req.stage == "fragment":
+            out.code += "\nthis is not glsl;\n"
+        return out
+
+    def stream(prog, target, outputs):
+        with open(log, "a") as f:
+            f.write(f"{prog} {target} {','.join(outputs)}\n")
+        real_stream(prog, target, outputs)
+
+    monkeypatch.setattr(spirv_cross_glsl, "emit", broken)
+    monkeypatch.setattr(glsl_check, "stream", stream)
+    options = {"targets": ["glsl330", "essl300", "wgsl"]}
+    with pytest.raises(PrismError) as ei:
+        build_one.compile_outputs_to_dir([str(CUBE)], str(tmp_path / "o"), options)
+    d = ei.value.diagnostics[0]
+    assert d.file.endswith("cube.glsl") and "glslang rejected the emitted essl300 fragment code" in d.message
+    assert not (tmp_path / "o").exists()
+    # every target's outputs, each batch as it was emitted (wgsl is not re-parsed: stream() skips it)
+    assert log.read_text().splitlines() == ["cube glsl330 vertex,fragment", "cube essl300 vertex,fragment",
+                                            "cube wgsl vertex,fragment"]
+    monkeypatch.setattr(spirv_cross_glsl, "emit", real_emit)
+    build_one.compile_outputs_to_dir([str(CUBE)], str(tmp_path / "o"), options)  # the real outputs pass
+    assert (tmp_path / "o" / "manifest.json").is_file()
+
+
 def test_parallel_checker_reparses_hlsl_as_the_inline_check_would():
     """The checker process also re-parses HLSL outputs (glslang's HLSL front end), with the emitter's words."""
     from toolchain import targets as targets_mod

@@ -77,9 +77,13 @@ _warming = False  # this process has started building the hub's glslang tables (
 
 
 def warm_hub(sources: list[str]) -> None:
-    """In a fresh worker, once: glslang builds the hub's built-in tables for `sources` on a thread (the
-    GIL released) while Python imports the compiler, so the two overlap. Returns when the thread has
-    loaded the native core and is about to enter glslang (else it would wait for the GIL behind the imports)."""
+    """In a fresh worker, once: switch glslang's one-shot built-in tables on (the worker runs one job:
+    each GLSL parse gets a table of only the built-in functions its shader names, ~1/8 of the set-up
+    of the shared table, which pays only over many parses: native/vendor/glslang-sys/PRISM_PATCHES.md,
+    patch 4), and let glslang make what is left of that set-up, the hub dialect's built-in texts, on a
+    thread (the GIL released) while Python imports the compiler, so the two overlap. Returns when the
+    thread has loaded the native core and is about to enter glslang (else it would wait for the GIL
+    behind the imports)."""
     global _warming
     if _warming:
         return
@@ -92,14 +96,11 @@ def warm_hub(sources: list[str]) -> None:
 
         entering = threading.Event()
 
-        stages = hub_stages(sources)
-
         def warm() -> None:
             try:
-                native()
+                native().glslang_one_shot(True)
                 entering.set()
-                for stage in stages:
-                    warm_glslang(version, vulkan=True, stage=stage)
+                warm_glslang(version, vulkan=True)  # (the texts are the dialect's: one stage makes them)
             except BaseException:  # noqa: BLE001 - only a head start: the compile itself reports any failure
                 pass
             finally:
@@ -193,7 +194,7 @@ def outputs_job(sources: list[str], options: dict, out_dir: str, codegen) -> Wor
     """The one-shot compile in its worker: compile (`options`: CompileOptions' keyword arguments), send
     the GLSL/HLSL outputs to the checker, run the MSL check meanwhile, and lay out the files."""
     from . import targets as targets_mod
-    from .back.glsl_check import places, plan, reparse_items
+    from .back.glsl_check import places, plan, reparse_items, stream_end, stream_to
     from .options import CompileOptions
 
     warm_hub(sources)
@@ -204,15 +205,16 @@ def outputs_job(sources: list[str], options: dict, out_dir: str, codegen) -> Wor
         raise
     except Exception as exc:  # noqa: BLE001 - a broken profile (a missing key, bad TOML): raised by the parent
         return WorkerOutputs({}, [], None, None, None, failure=exc)
-    bundle = compile_job(sources, opts)
+    if _checker_conn is not None:  # each target's outputs go to the checker as soon as they are emitted
+        stream_to(_checker_conn, emitters)
+    try:
+        bundle = compile_job(sources, opts)
+    finally:
+        stream_end()
     where = None
     if _checker_conn is not None:
-        items = reparse_items(bundle, emitters)
+        items = reparse_items(bundle, emitters)  # (what was streamed)
         if items:
-            try:
-                _checker_conn.send(items)
-            except OSError:  # the checker died: the parent reports it as it reports any checker crash
-                pass
             where = places(bundle, items)
     deferred = None
     try:

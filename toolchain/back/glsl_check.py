@@ -1,10 +1,12 @@
 """The glslang re-parse of emitted GLSL/ESSL and HLSL, run in a process of its own beside the compile.
 
-glslang builds a built-in symbol table per dialect on first use (~100 ms for GL 450, ~20 ms for
-330, ~7 ms for 300 es, ~25 ms for its HLSL front end here), and the hub's Vulkan 450 table is another.
-A one-shot `prism compile` forks this checker beside the compile worker: it builds the GL and HLSL
-tables on the second core while the worker builds the Vulkan one and compiles, then re-parses the
-outputs it is sent. Results are exactly those of the in-line checks (the emitters' own, which a compile
+A one-shot `prism compile` forks this checker beside the compile worker. Its GL/ES re-parses use
+glslang's one-shot tables (each parse a table of only the built-in functions its source names:
+native/vendor/glslang-sys/PRISM_PATCHES.md, patch 4), a few ms each, not the ~80 ms of GL 450's shared
+table; it makes those dialects' built-in texts (most of a one-shot table's cost) and the HLSL front
+end's tables on the second core while the worker compiles, then re-parses the outputs it is sent: the
+worker streams each target's as soon as it has emitted them (`stream_to`, `stream`, `stream_end`), so
+the re-parse overlaps the rest of the compile. Results are exactly those of the in-line checks (the emitters' own, which a compile
 without a checker runs: `CompileOptions.defer_glsl_checks` says the caller runs them here instead).
 """
 from __future__ import annotations
@@ -53,17 +55,58 @@ def _checker(conn, dialects: list[tuple[int, bool]] | None, hlsl: bool, stages: 
     from .._native_loader import native, warm_glslang
 
     n = native()
-    for stage in stages:  # warm: build each dialect's built-in symbol tables now
-        for version, es in dialects:
-            warm_glslang(version, es, stage=stage)
-        if hlsl:
+    # the GL/ES re-parses (one per dialect and stage) use glslang's one-shot tables (PRISM_PATCHES.md,
+    # patch 4: ~1/8 of a shared table's set-up), the dialects' texts made now; the HLSL front end has
+    # none: its tables are built now
+    n.glslang_one_shot(True)
+    for version, es in dialects:
+        warm_glslang(version, es)
+    if hlsl:
+        for stage in stages:
             warm_glslang(hlsl=True, stage=stage)
-    try:
-        items = conn.recv()
-    except EOFError:
-        return
-    conn.send([(key, _reparse(n, emitter, code, stage, entry)) for key, emitter, code, stage, entry in items])
+    answers = []
+    while True:  # batches of items, as they are emitted; None ends them
+        try:
+            items = conn.recv()
+        except EOFError:
+            return
+        if items is None:
+            break
+        answers += [(key, _reparse(n, emitter, code, stage, entry)) for key, emitter, code, stage, entry in items]
+    conn.send(answers)
     os._exit(0)  # nothing is left to do or flush: exit now, while `prism compile` writes its outputs
+
+
+_stream: list | None = None  # in a compile worker forked after a checker: [its channel, {target: emitter}]
+
+
+def stream_to(conn, emitters: dict[str, str]) -> None:
+    """In a compile worker forked after a checker (`conn`: the channel to it; `emitters`: {target:
+    emitter} of the re-parsed targets): send each target's outputs there as soon as they are emitted."""
+    global _stream
+    _stream = [conn, emitters]
+
+
+def stream(prog: str, target: str, outputs: dict) -> None:
+    """Send the GLSL/HLSL outputs of `target` for program `prog` ({stage: StageOutput}, complete) to the
+    checker `stream_to` named, if any (a checker that died is the parent's to report)."""
+    if _stream is not None and target in _stream[1]:
+        try:
+            _stream[0].send([((prog, target, stage), _stream[1][target], out.code, stage, out.entry)
+                             for stage, out in outputs.items()])
+        except OSError:
+            pass
+
+
+def stream_end() -> None:
+    """The compile is over (done or failed): no more outputs come; the checker answers."""
+    global _stream
+    if _stream is not None:
+        try:
+            _stream[0].send(None)
+        except OSError:
+            pass
+        _stream = None
 
 
 def reparse_items(bundle, emitters: dict[str, str]) -> list[tuple]:
@@ -96,8 +139,9 @@ def _reparse(n, emitter: str, code: str, stage: str, entry: str) -> str | None:
 
 
 class Checker:
-    """A forked checker process for the GLSL dialects and HLSL of `targets` (Target profiles); it builds
-    their glslang tables for `stages` (of `toolchain._native_loader.WARM_STAGES`) ahead. `Checker.of_names`
+    """A forked checker process for the GLSL dialects and HLSL of `targets` (Target profiles); it makes
+    the dialects' glslang built-in texts and the HLSL front end's tables for `stages` (of
+    `toolchain._native_loader.WARM_STAGES`) ahead. `Checker.of_names`
     forks one that reads the profiles itself (this process need not load them)."""
 
     def __init__(self, targets, stages: tuple[str, ...] = ("vertex",), *, names=None, by_name: bool = False):
@@ -115,8 +159,8 @@ class Checker:
     @classmethod
     def of_names(cls, names: list[str] | None, stages: tuple[str, ...] = ("vertex",)) -> Checker:
         """A checker for the targets named `names` (None: the defaults), their profiles read in the
-        checker. Whoever holds its `conn` in a process forked after it sends the items
-        (`reparse_items`); `expect()` then tells this object an answer is coming."""
+        checker. Whoever holds its `conn` in a process forked after it sends the items (`stream_to`,
+        `stream`, `stream_end`); `expect()` then tells this object an answer is coming."""
         return cls(None, stages, names=names, by_name=True)
 
     def check(self, bundle, source: str) -> None:
@@ -129,6 +173,7 @@ class Checker:
         if self.proc is None:
             return
         self.conn.send(reparse_items(bundle, self.emitters))
+        self.conn.send(None)
         self.sent = True
 
     def expect(self) -> None:
