@@ -90,6 +90,10 @@ def warm_hub(sources: list[str]) -> None:
     _warming = True
     import threading
 
+    from .dataclass_codes import install
+
+    install()  # the compiler's dataclasses: their generated methods' code as compiled before
+
     version = hub_dialect(sources)
     if version is not None:
         from ._native_loader import native, warm_glslang
