@@ -116,13 +116,18 @@ def timeout_report(crumb: tuple, what: str) -> tuple[str, tuple[str, int, int] |
 
 def harden_worker(parent: int) -> None:
     """In a freshly forked worker: die with `parent`, let go of its stdout, cap the address space."""
-    try:
-        import ctypes
+    try:  # the native core (which a worker loads anyway), else ctypes (~4 ms more)
+        from . import _native
 
-        libc = ctypes.CDLL(None, use_errno=True)
-        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
-    except (OSError, AttributeError):
-        pass
+        _native.set_parent_death_signal(int(signal.SIGKILL))
+    except (ImportError, AttributeError):
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        except (OSError, AttributeError):
+            pass
     if os.getppid() != parent:  # the parent died before prctl took effect
         os._exit(1)
     try:

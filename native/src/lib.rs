@@ -87,6 +87,19 @@ unsafe extern "C" {
     fn prism_glslang_one_shot_tables() -> std::os::raw::c_int;
 }
 
+/// prctl(PR_SET_PDEATHSIG, `signal`) (Linux): this process gets `signal` when the thread that forked
+/// it exits. Returns prctl's result (0, or -1 with errno set). (What a worker calls first: loading
+/// ctypes for it would cost each worker ~4 ms.)
+#[pyfunction]
+fn set_parent_death_signal(signal: i32) -> i32 {
+    unsafe extern "C" {
+        fn prctl(option: std::os::raw::c_int, ...) -> std::os::raw::c_int;
+    }
+    const PR_SET_PDEATHSIG: std::os::raw::c_int = 1;
+    unsafe { prctl(PR_SET_PDEATHSIG, signal as std::os::raw::c_ulong, 0 as std::os::raw::c_ulong,
+                   0 as std::os::raw::c_ulong, 0 as std::os::raw::c_ulong) }
+}
+
 /// Switch glslang's one-shot built-in tables on or off for this process (off by default). On, a GLSL
 /// parse in a dialect and stage whose shared built-in table is not built yet gets a table of its own
 /// with only the built-in functions the shader names (the same parse, a fraction of the set-up: for a
@@ -838,6 +851,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(versions, m)?)?;
     m.add_function(wrap_pyfunction!(glsl_to_spirv, m)?)?;
     m.add_function(wrap_pyfunction!(glslang_one_shot, m)?)?;
+    m.add_function(wrap_pyfunction!(set_parent_death_signal, m)?)?;
     m.add_function(wrap_pyfunction!(hlsl_to_spirv, m)?)?;
     m.add_function(wrap_pyfunction!(glsl_check, m)?)?;
     m.add_function(wrap_pyfunction!(spirv_validate, m)?)?;
