@@ -426,6 +426,38 @@ def test_parallel_glsl_checker_reports_what_the_inline_check_would():
     assert d.file.endswith("cube.glsl") and "glslang rejected the emitted essl300 fragment code" in d.message
 
 
+def test_a_checker_by_target_names_answers_as_the_checker_of_profiles():
+    """The one-shot compile's checker (`Checker.of_names`: it reads the profiles itself; the worker sends
+    it the outputs, the parent waits with `answer_at`) reports exactly what `Checker.check` reports."""
+    from toolchain import targets as targets_mod
+    from toolchain.back.glsl_check import Checker, places, plan, reparse_items
+    from toolchain.errors import PrismError
+
+    bundle = toolchain.compile(str(CUBE), targets=["essl300", "hlsl5", "wgsl"])
+    bundle.programs["cube"].outputs["essl300"]["fragment"].code += "\nthis is not glsl;\n"
+    errors = []
+    for by_name in (False, True):
+        names = ["essl300", "hlsl5", "wgsl"]
+        checker = Checker.of_names(names) if by_name else Checker(targets_mod.resolve(names))
+        try:
+            with pytest.raises(PrismError) as ei:
+                if by_name:
+                    items = reparse_items(bundle, plan(targets_mod.resolve(names))[2])
+                    checker.conn.send(items)
+                    checker.expect()
+                    checker.answer_at(places(bundle, items), str(CUBE))
+                else:
+                    checker.check(bundle, str(CUBE))
+        finally:
+            checker.close()
+        errors.append(ei.value)
+    assert errors[0] == errors[1] and "glslang rejected the emitted essl300 fragment code" in str(errors[1])
+    checker = Checker.of_names(["spirv"])  # nothing to re-parse: it exits, and closes without a wait
+    checker.proc.join(timeout=30)
+    assert checker.proc.exitcode == 0
+    checker.close()
+
+
 def test_parallel_checker_reparses_hlsl_as_the_inline_check_would():
     """The checker process also re-parses HLSL outputs (glslang's HLSL front end), with the emitter's words."""
     from toolchain import targets as targets_mod
