@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import os
 import select
-import struct
 import sys
 import time
 
@@ -19,7 +18,7 @@ try:  # the C pickler itself: `pickle.py` would add ~1.5 ms of imports (and look
 except ImportError:  # pragma: no cover - an interpreter without the accelerator
     import pickle as _pickle
 
-_HEADER = struct.Struct("!Q")
+_HEADER = 8  # bytes of a message's length, big-endian
 
 
 class Channel:
@@ -34,7 +33,7 @@ class Channel:
 
     def send(self, obj) -> None:
         data = _pickle.dumps(obj, -1)
-        view = memoryview(_HEADER.pack(len(data)) + data)
+        view = memoryview(len(data).to_bytes(_HEADER, "big") + data)
         while view:
             view = view[os.write(self._w, view):]
 
@@ -49,7 +48,7 @@ class Channel:
         return b"".join(chunks)
 
     def recv(self):
-        (n,) = _HEADER.unpack(self._read(_HEADER.size))
+        n = int.from_bytes(self._read(_HEADER), "big")
         return _pickle.loads(self._read(n))
 
     def poll(self, timeout: float | None = 0.0) -> bool:

@@ -9,7 +9,6 @@ and `MEMORY_MB` of address space (RLIMIT_AS in the worker). Workers die with the
 from __future__ import annotations
 
 import os
-import signal
 import time
 TYPE_CHECKING = False  # (not typing's: the pool is imported before every one-shot compile's worker forks)
 
@@ -90,6 +89,8 @@ def exit_text(code: int | None) -> str:
     if code is None:
         return "did not exit"
     if code < 0:
+        import signal
+
         try:
             name = signal.Signals(-code).name
         except ValueError:
@@ -116,6 +117,8 @@ def timeout_report(crumb: tuple, what: str) -> tuple[str, tuple[str, int, int] |
 
 def harden_worker(parent: int) -> None:
     """In a freshly forked worker: die with `parent`, let go of its stdout, cap the address space."""
+    import signal
+
     try:
         import ctypes
 
