@@ -329,8 +329,7 @@ def _warm() -> None:
     global _parser
     _parser = cli.build_parser("compile")
     _parser.parse_args(["compile", str(src), "-q"])
-    import ctypes  # noqa: F401 - what `harden_worker` imports in each fork
-    import resource  # noqa: F401
+    import resource  # noqa: F401 - what `harden_worker` imports in each fork (its prctl is the native core's)
 
 
 def _prefault() -> None:
