@@ -88,3 +88,28 @@ def test_the_stored_file_round_trips(tmp_path, monkeypatch):
     ns: dict = {}
     exec(next(iter(loaded.values())), None, ns)
     assert ns["__create_fn__"]()() == 1
+
+
+PRIME = r"""
+import json, marshal, sys
+from toolchain import dataclass_codes
+dataclass_codes.PATH = sys.argv[1]
+import toolchain
+assert toolchain._prime_dataclass_codes() == sys.argv[1]
+with open(sys.argv[1], "rb") as f:
+    codes = marshal.load(f)
+print(json.dumps(sorted(codes)))
+"""
+
+
+def test_bootstrap_primes_the_compile_paths_classes(tmp_path):
+    """`toolchain._prime_dataclass_codes` (ci/bootstrap) keeps the code of the compile path's classes, e.g. the
+    `CompileOptions` the worker builds and the `Target` profiles the checker reads."""
+    path = tmp_path / "codes.marshal"
+    r = subprocess.run([sys.executable, "-c", PRIME, str(path)], capture_output=True, text=True,
+                       env=dict(os.environ, PYTHONPATH=str(ROOT)), timeout=300, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    texts = json.loads(r.stdout)
+    assert len(texts) > 40
+    assert any("def __init__(self,targets:" in t for t in texts)  # CompileOptions
+    assert any("def __init__(self,name:" in t and "emitter:" in t for t in texts)  # Target

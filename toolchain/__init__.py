@@ -38,3 +38,25 @@ def __getattr__(name):
 
         return PrismError
     raise AttributeError(name)
+
+
+def _prime_dataclass_codes() -> str:
+    """For ci/bootstrap: write `toolchain.dataclass_codes`' file, every class of the compile path
+    created with its codes kept (installed before any of them exists; then an in-process compile of the
+    bundled cube, every default target, its MSL checked and its files laid out). Returns the file's
+    path ("" where this Python's dataclasses differ)."""
+    from . import dataclass_codes
+
+    if not dataclass_codes.install():
+        return ""
+    import os
+
+    from .back.msl.check import check_bundle
+    from .build_one import compile_bundle, output_files
+    from .options import CompileOptions
+
+    cube = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "shaders", "cube.glsl")
+    bundle = compile_bundle([cube], CompileOptions(msl_check=False))
+    check_bundle(bundle)
+    output_files(bundle, None, os.devnull)
+    return dataclass_codes.save()

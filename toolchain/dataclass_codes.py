@@ -6,9 +6,9 @@ worker's path of a one-shot `prism compile`: see bench/cold_compile.py --timelin
 `dataclasses` take the code object of a text it has compiled before from a file beside the package's
 bytecode (`toolchain/__pycache__/dataclass-codes.TAG.marshal`, TAG: the interpreter's exact version);
 a text not in it is compiled as before. The key is the whole generated text, so a class gets exactly
-the functions it would get without this. ci/bootstrap writes the file (`python -m toolchain.dataclass_codes`:
-an in-process compile of the bundled cube creates every class of the compile path), as it writes the
-package's bytecode.
+the functions it would get without this. ci/bootstrap writes the file (
+`toolchain._prime_dataclass_codes`: an in-process compile of the bundled cube creates every
+class of the compile path), as it writes the package's bytecode.
 
 Only for the CPython minor version whose `dataclasses._create_fn` this reproduces (else install() does
 nothing), and only in processes that call it (the one-shot compile's worker and checker), before the
@@ -86,23 +86,3 @@ def save() -> str:
         marshal.dump(dict(_codes), f)
     os.replace(tmp, PATH)
     return PATH
-
-
-def prime() -> str:
-    """Create every class of the compile path (an in-process compile of the bundled cube, every default
-    target) with install() on, and save() their code."""
-    if not install():
-        return ""
-    import toolchain
-    from toolchain.back.msl.check import check_bundle
-    from toolchain.build_one import output_files
-
-    cube = os.path.join(os.path.dirname(_HERE), "shaders", "cube.glsl")
-    bundle = toolchain.compile(cube, msl_check=False)
-    check_bundle(bundle)
-    output_files(bundle, None, os.devnull)
-    return save()
-
-
-if __name__ == "__main__":
-    print(prime() or "dataclass_codes: this Python's dataclasses differ: nothing written")
