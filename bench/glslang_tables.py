@@ -2,7 +2,7 @@
 side by side (say, main's and this checkout's), per dialect and stage.
 
     python bench/glslang_tables.py --old PATH/_native.abi3.so [--new toolchain/_native.abi3.so]
-                                   [--repeat 7] [--compile] [--only SUBSTRING]
+                                   [--repeat 7] [--compile] [--only SUBSTRING] [--one-shot]
 
 glslang builds a dialect's built-in tables on the first parse in that dialect (the Vulkan table of the
 hub's `glsl_to_spirv`, the GL/ES ones of the `glsl_check` re-parse, the HLSL one of `hlsl_to_spirv`);
@@ -11,6 +11,10 @@ import is not timed) and times its first calls (wall and CPU of the process): a 
 listed stage, in order, so "vertex+fragment" is the cube's pair. Rounds interleave the two cores and
 every case, so drift on a shared machine hits both alike; the report gives medians over --repeat rounds
 and new/old ratios.
+
+--one-shot: the new core parses with glslang's one-shot tables switched on (`glslang_one_shot(True)`:
+native/vendor/glslang-sys/PRISM_PATCHES.md, patch 4), what a one-shot `prism compile`'s worker and
+checker do; with `--old` the same core, the two kinds of tables side by side.
 
 --compile adds `prism compile shaders/cube.glsl --no-cache -q` with PRISM_NO_DAEMON=1 (every default
 target, a fresh interpreter each, the same command ./prism runs once ci/ready's facts hold), for each
@@ -62,11 +66,13 @@ def _cases() -> list[tuple[str, list[str]]]:
 
 CHILD = r"""
 import importlib.machinery, importlib.util, sys, time
-path, calls = sys.argv[1], sys.argv[2:]
+path, one_shot, calls = sys.argv[1], sys.argv[2] == "1", sys.argv[3:]
 loader = importlib.machinery.ExtensionFileLoader("_native", path)
 spec = importlib.util.spec_from_loader("_native", loader)
 n = importlib.util.module_from_spec(spec)
 loader.exec_module(n)
+if one_shot:
+    n.glslang_one_shot(True)
 w0, c0 = time.perf_counter(), time.process_time()
 for call in calls:
     eval(call)
@@ -74,9 +80,9 @@ print((time.perf_counter() - w0) * 1e3, (time.process_time() - c0) * 1e3)
 """
 
 
-def first_calls(so: Path, calls: list[str]) -> tuple[float, float]:
+def first_calls(so: Path, calls: list[str], one_shot: bool = False) -> tuple[float, float]:
     """Wall and CPU milliseconds of `calls` as the first glslang work of a fresh interpreter."""
-    out = subprocess.run([sys.executable, "-S", "-c", CHILD, str(so), *calls], check=True,
+    out = subprocess.run([sys.executable, "-S", "-c", CHILD, str(so), "1" if one_shot else "0", *calls], check=True,
                          capture_output=True, text=True).stdout.split()
     return float(out[0]), float(out[1])
 
@@ -113,6 +119,7 @@ def main() -> int:
     ap.add_argument("--repeat", type=int, default=7)
     ap.add_argument("--compile", action="store_true", help="also time a cold `prism compile` of the cube")
     ap.add_argument("--only", default="", help="only the cases whose label contains this")
+    ap.add_argument("--one-shot", action="store_true", help="the new core with glslang's one-shot tables")
     args = ap.parse_args()
     cores = {"old": args.old.resolve(), "new": args.new.resolve()}
     cases = [c for c in _cases() if args.only in c[0]]
@@ -126,12 +133,13 @@ def main() -> int:
         for _ in range(args.repeat):
             for label, calls in cases:
                 for name, so in cores.items():
-                    times.setdefault((label, name), []).append(first_calls(so, calls))
+                    times.setdefault((label, name), []).append(
+                        first_calls(so, calls, one_shot=args.one_shot and name == "new"))
             for name, tree in trees.items():
                 times.setdefault(("prism compile cube (cold, wall)", name), []).append(
                     (compile_cube(tree, Path(tmp) / name / "out"), 0.0))
     print(f"glslang's built-in tables, first calls in a fresh interpreter: medians of {args.repeat}")
-    print(f"  old: {cores['old']}\n  new: {cores['new']}")
+    print(f"  old: {cores['old']}\n  new: {cores['new']}{' (one-shot tables)' if args.one_shot else ''}")
     print(f"{'case':34} {'old wall':>9} {'new wall':>9} {'ratio':>6}   {'old cpu':>8} {'new cpu':>8} {'ratio':>6}")
     for label in dict.fromkeys(label for label, _ in times):
         old, new = times[(label, "old")], times[(label, "new")]
