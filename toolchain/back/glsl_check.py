@@ -95,8 +95,7 @@ def stream(prog: str, target: str, outputs: dict) -> None:
     checker `stream_to` named, if any (a checker that died is the parent's to report)."""
     if _stream is not None and target in _stream[1]:
         try:
-            _stream[0].send([((prog, target, stage), _stream[1][target], out.code, stage, out.entry)
-                             for stage, out in outputs.items()])
+            _stream[0].send(_items(prog, target, _stream[1][target], outputs))
         except OSError:
             pass
 
@@ -112,12 +111,16 @@ def stream_end() -> None:
         _stream = None
 
 
+def _items(prog: str, target: str, emitter: str, outputs: dict) -> list[tuple]:
+    """The checker's items for `target`'s outputs of program `prog` ({stage: StageOutput})."""
+    return [((prog, target, stage), emitter, out.code, stage, out.entry) for stage, out in outputs.items()]
+
+
 def reparse_items(bundle, emitters: dict[str, str]) -> list[tuple]:
     """What the checker re-parses of `bundle`: ((program, target, stage), emitter, code, stage, entry)
     for each output of a target of `emitters` ({target: emitter})."""
-    return [((prog, t, stage), emitters[t], out.code, stage, out.entry)
-            for prog, pb in bundle.programs.items() for t, stages in pb.outputs.items()
-            if t in emitters for stage, out in stages.items()]
+    return [item for prog, pb in bundle.programs.items() for t, stages in pb.outputs.items() if t in emitters
+            for item in _items(prog, t, emitters[t], stages)]
 
 
 def places(bundle, items: list[tuple]) -> dict[tuple[str, str, str], tuple[str, int, str]]:
