@@ -91,7 +91,9 @@ def warm_hub(sources: list[str]) -> None:
     import threading
 
     from .dataclass_codes import install
+    from .deferred import defer
 
+    defer()  # stdlib modules the imports below import but a compile never uses: loaded on first use
     install()  # the compiler's dataclasses: their generated methods' code as compiled before
 
     version = hub_dialect(sources)

@@ -44,7 +44,9 @@ def _checker(conn, dialects: list[tuple[int, bool]] | None, hlsl: bool, stages: 
     harden_worker(parent)  # dies with `prism compile`, does not hold its stdout
     faulthandler.disable()
     from ..dataclass_codes import install
+    from ..deferred import defer
 
+    defer()  # (as the worker: toolchain/deferred.py)
     install()  # the profiles' dataclass (Target): its generated methods' code as compiled before
     if dialects is None:
         from .. import targets as targets_mod
