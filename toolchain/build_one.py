@@ -233,25 +233,89 @@ def outputs_job(sources: list[str], options: dict, out_dir: str, codegen) -> Wor
     return WorkerOutputs(files, list(bundle.dependencies), summary_of(bundle), where, deferred)
 
 
-def compile_outputs_to_dir(sources: list[str], out_dir: str, options: dict, *, depfile: str | None = None,
-                           codegen=None, cache: tuple[str, str] | None = None) -> str:
-    """`compile_to_dir` of a one-shot `prism compile` (isolated, without --keep-going; `options`: the keyword
-    arguments of CompileOptions), the same outputs, checks and messages: the checker and then the worker
-    fork first (the checker reads the target profiles itself), the worker compiles, checks and lays out
-    the files (`outputs_job`), and this process only writes them."""
-    from .back.glsl_check import Checker
-    from .pool import run_jobs, start_worker
+_early = None  # in the parent of a one-shot compile: (worker, the checker's channel ends) of `fork_early`
 
-    checker = Checker.of_names(options.get("targets"), stages=hub_stages(sources))
-    conn = checker.conn if checker.proc is not None else None
+
+def fork_early(args: list[str]) -> None:
+    """In `prism compile ARGS` (`args`, as given), before the command line is parsed: fork the worker of
+    the one-shot compile now, when this compile can only be one (no compile server: PRISM_NO_DAEMON or
+    --no-daemon, not in a server; no result cache: PRISM_NO_CACHE or --no-cache), so that its imports and the hub's glslang tables overlap this
+    process's parsing of the options. The checker's channel is made first (the worker streams to it;
+    the checker, forked later, holds the other end). `compile_outputs_to_dir` takes the worker; any other
+    path (a cache hit, --keep-going, an error) leaves it to `drop_early`."""
+    global _early
+    import sys
+
+    if _early is not None or f"{__package__}.daemon" in sys.modules:
+        return
+    off = ("", "0")  # (how toolchain.daemon.enabled and compile_cache.enabled read their variables)
+    if os.environ.get("PRISM_NO_DAEMON", "") in off and "--no-daemon" not in args:
+        return  # a compile server may answer
+    if os.environ.get("PRISM_NO_CACHE", "") in off and "--no-cache" not in args:
+        return  # the result cache may answer (a hit imports no worker machinery)
+    from .forked import channel
+    from .pool import start_worker
+
+    ends = channel()
+    guess = _source_guess(args)
 
     def head_start() -> None:
         global _checker_conn
-        _checker_conn = conn
-        warm_hub(list(sources))
-        from . import compiler  # noqa: F401 - the job's imports, while the parent prepares the job
+        ends[1].close()  # the checker's end
+        _checker_conn = ends[0]
+        warm_hub(guess)
+        from . import compiler  # noqa: F401 - the job's imports, while the parent parses the command line
 
-    worker = start_worker(outputs_job, head_start)
+    _early = (start_worker(outputs_job, head_start), ends)
+
+
+def _source_guess(args: list[str]) -> list[str]:
+    """The first argument naming a regular file (the first source, unless an option's value comes
+    first: the hub dialect guessed from it is only a head start, `hub_dialect`)."""
+    for a in args:
+        if a[:1] != "-" and os.path.isfile(a):
+            return [a]
+    return ["-"]
+
+
+def drop_early() -> None:
+    """The early worker, if `compile_outputs_to_dir` did not take it: told no job is coming."""
+    global _early
+    if _early is not None:
+        worker, ends = _early
+        _early = None
+        worker.stop()
+        for end in ends:
+            end.close()
+
+
+def compile_outputs_to_dir(sources: list[str], out_dir: str, options: dict, *, depfile: str | None = None,
+                           codegen=None, cache: tuple[str, str] | None = None) -> str:
+    """`compile_to_dir` of a one-shot `prism compile` (isolated, without --keep-going; `options`: the keyword
+    arguments of CompileOptions), the same outputs, checks and messages: the worker (forked first, or
+    before the command line was parsed: `fork_early`) compiles, checks and lays out the files
+    (`outputs_job`), the checker (which reads the target profiles itself) re-parses what it streams, and
+    this process only writes them."""
+    global _early
+    from .back.glsl_check import Checker
+    from .pool import run_jobs, start_worker
+
+    stages = hub_stages(sources)
+    if _early is not None:
+        worker, ends = _early
+        _early = None
+        checker = Checker.of_names(options.get("targets"), stages=stages, ends=ends, worker=worker.conn)
+    else:
+        checker = Checker.of_names(options.get("targets"), stages=stages)
+        conn = checker.conn if checker.proc is not None else None
+
+        def head_start() -> None:
+            global _checker_conn
+            _checker_conn = conn
+            warm_hub(list(sources))
+            from . import compiler  # noqa: F401 - the job's imports, while the parent prepares the job
+
+        worker = start_worker(outputs_job, head_start)
     jobs = None
     try:
         check_outputs(out_dir, depfile)

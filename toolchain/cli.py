@@ -74,6 +74,18 @@ EXIT_INTERNAL = 2  # a crash of Prism itself (exit 1 is an error in the user's i
 
 def _main(argv: list[str] | None) -> int:
     args_in = sys.argv[1:] if argv is None else argv
+    if args_in[:1] == ["compile"]:
+        from .build_one import drop_early, fork_early
+
+        fork_early(args_in[1:])  # a one-shot compile's worker starts its imports while this parses the options
+        try:
+            return _run(argv, args_in)
+        finally:
+            drop_early()
+    return _run(argv, args_in)
+
+
+def _run(argv: list[str] | None, args_in: list[str]) -> int:
     parser = build_parser("compile" if args_in[:1] == ["compile"] else None)
     args = parser.parse_args(argv)
     if args.command != "compile":

@@ -11,7 +11,6 @@ without reading 30 MB per call.
 """
 from __future__ import annotations
 
-import hashlib
 import os
 from functools import lru_cache
 from pathlib import Path
@@ -19,6 +18,16 @@ from pathlib import Path
 from .layers import STAGES, rank
 
 PACKAGE = Path(__file__).resolve().parent
+
+
+def sha256(data: bytes = b""):
+    """A hashlib-style SHA-256 object: CPython's own `_sha256` where there is one (~0.4 ms to import, where
+    `hashlib` loads OpenSSL's libcrypto, ~3 ms, on the path of every one-shot compile), else hashlib's."""
+    try:
+        from _sha256 import sha256 as make
+    except ImportError:  # pragma: no cover - an interpreter built without it
+        from hashlib import sha256 as make
+    return make(data)
 
 
 def targets_dir() -> Path:
@@ -111,7 +120,7 @@ def _native_stat() -> tuple:
 
 @lru_cache(maxsize=8)
 def _identity(upto: str, targets: str, native: tuple) -> str:
-    h = hashlib.sha256()
+    h = sha256()
     try:
         profiles = sorted(n for n in os.listdir(targets) if n.endswith(".toml"))
     except OSError:

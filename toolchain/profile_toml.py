@@ -111,9 +111,12 @@ def _line_end(text: str, i: int) -> None:
         raise _Unsupported
 
 
+_CONTROL = [chr(c) for c in (*range(0x20), 0x7F) if chr(c) not in "\t\n"]  # tomllib refuses these
+
+
 def loads(text: str) -> dict | None:
     """`tomllib.loads(text)` for text in the subset this module reads; None for any other text."""
-    if any(c < " " and c not in "\t\n" or c == "\x7f" for c in text):
+    if any(c in text for c in _CONTROL):
         return None
     try:
         root: dict = {}

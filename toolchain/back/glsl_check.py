@@ -33,14 +33,17 @@ def plan(targets) -> tuple[list[tuple[int, bool]], bool, dict[str, str]]:
 
 
 def _checker(conn, dialects: list[tuple[int, bool]] | None, hlsl: bool, stages: tuple[str, ...], parent: int,
-             names: list[str] | None = None) -> None:
+             names: list[str] | None = None, worker=None) -> None:
     """The checker process. `dialects` None: it reads the profiles of the targets `names` (None: the
     defaults) itself and plans from them (nothing to re-parse, or a profile error: it exits; the
-    compile reports that error)."""
+    compile reports that error). `worker`: the parent's channel to a worker forked before this
+    process, closed here (that worker sees the parent's end of the pipes only)."""
     import faulthandler
 
     from ..pool import harden_worker
 
+    if worker is not None:
+        worker.close()
     harden_worker(parent)  # dies with `prism compile`, does not hold its stdout
     faulthandler.disable()
     from ..dataclass_codes import install
@@ -152,7 +155,8 @@ class Checker:
     `toolchain._native_loader.WARM_STAGES`) ahead. `Checker.of_names`
     forks one that reads the profiles itself (this process need not load them)."""
 
-    def __init__(self, targets, stages: tuple[str, ...] = ("vertex",), *, names=None, by_name: bool = False):
+    def __init__(self, targets, stages: tuple[str, ...] = ("vertex",), *, names=None, by_name: bool = False,
+                 ends=None, worker=None):
         if by_name:
             self.dialects, self.hlsl, self.emitters = None, False, None
         else:
@@ -160,16 +164,23 @@ class Checker:
         self.proc = None
         self.sent = self.answered = False
         if by_name or self.emitters:
-            self.conn, child = channel()
-            self.proc = Child(_checker, (child, self.dialects, self.hlsl, tuple(stages), os.getpid(), names))
+            self.conn, child = ends or channel()
+            self.proc = Child(_checker, (child, self.dialects, self.hlsl, tuple(stages), os.getpid(), names,
+                                         worker))
             child.close()
+        elif ends:
+            for end in ends:
+                end.close()
 
     @classmethod
-    def of_names(cls, names: list[str] | None, stages: tuple[str, ...] = ("vertex",)) -> Checker:
+    def of_names(cls, names: list[str] | None, stages: tuple[str, ...] = ("vertex",), *, ends=None,
+                 worker=None) -> Checker:
         """A checker for the targets named `names` (None: the defaults), their profiles read in the
         checker. Whoever holds its `conn` in a process forked after it sends the items (`stream_to`,
-        `stream`, `stream_end`); `expect()` then tells this object an answer is coming."""
-        return cls(None, stages, names=names, by_name=True)
+        `stream`, `stream_end`); `expect()` then tells this object an answer is coming. `ends`: the
+        channel to use, made before that process forked (`toolchain.build_one.fork_early`; `worker`, this
+        process's channel to it, is closed in the checker)."""
+        return cls(None, stages, names=names, by_name=True, ends=ends, worker=worker)
 
     def check(self, bundle, source: str) -> None:
         """Re-parse every GLSL and HLSL output of `bundle`; raise the same error the in-line check would."""

@@ -13,7 +13,7 @@ import re
 
 from . import clang as build
 
-# (hashlib, subprocess and the harness's `source` load only when clang is there to run)
+# (subprocess and the harness's `source` load only when clang is there to run)
 _DIAG = re.compile(r"^<stdin>:(\d+):(\d+): (?:fatal )?error: (.*)$", re.M)
 _IDENT = re.compile(r"[A-Za-z_]\w*")
 # words both languages share that say nothing about where a line came from
@@ -23,13 +23,24 @@ _COMMON = {"in", "out", "inout", "uniform", "const", "return", "if", "else", "fo
 
 
 def _key(cxx: str, text: str) -> str:
-    import hashlib
-
-    h = hashlib.sha256(build.compiler_id(cxx) + b"\0check\0")
-    for p in build.shim_files():
-        h.update(p.read_bytes())
+    h = _checker_key(cxx).copy()
     h.update(text.encode())
     return h.hexdigest()[:32]
+
+
+_checker_keys: dict = {}
+
+
+def _checker_key(cxx: str):
+    """The digest of what every check by `cxx` shares (the compiler, the shim's files), made once."""
+    if cxx not in _checker_keys:
+        from ...identity import sha256
+
+        h = sha256(build.compiler_id(cxx) + b"\0check\0")
+        for p in build.shim_files():
+            h.update(p.read_bytes())
+        _checker_keys[cxx] = h
+    return _checker_keys[cxx]
 
 
 def source_line(stage_source, emitted: str) -> tuple[str, int]:
