@@ -51,14 +51,23 @@ def fork():
         log(f"forked {pid}")
     return pid
 os.fork = fork
+sys.argv = ["prism"] + sys.argv[2:]
+import toolchain.cli  # (first, as the real entry: a one-shot compile's head start begins at its import)
+import toolchain.head_start as hs
+log("command line module imported" + (" (head start running)" if hs._join else ""))
+real_join = hs.join
+def join():
+    if hs._join is not None:
+        real_join(); log("head start joined")
+hs.join = join
 import toolchain._native_loader as nl
 import toolchain.build_one as bo
 import toolchain.back.glsl_check as gc
 real_warm = nl.warm_glslang
-def warm(version=450, es=False, vulkan=False, hlsl=False, stage="vertex"):
+def warm(version=450, es=False, vulkan=False, hlsl=False, stage="vertex", words=""):
     what = "HLSL" if hlsl else f"{'Vulkan' if vulkan else 'GL'} {version}{' es' if es else ''}"
-    t = time.time(); real_warm(version, es, vulkan, hlsl, stage)
-    log(f"table {what} {stage}: {(time.time() - t) * 1000:.1f} ms")
+    t = time.time(); real_warm(version, es, vulkan, hlsl, stage, words)
+    log(f"table {what} {stage}{' (the source words)' if words else ''}: {(time.time() - t) * 1000:.1f} ms")
 nl.warm_glslang = warm
 real_getattr = nl._Tracked.__getattr__
 def tracked(self, name):
@@ -124,7 +133,6 @@ class OnImport:  # runs patch_msl right after the module's own code, not before 
         return spec
 sys.meta_path.insert(0, OnImport())
 from toolchain.cli import main
-sys.argv = ["prism"] + sys.argv[2:]
 rc = main()
 log("exit")
 sys.exit(rc)

@@ -311,8 +311,9 @@ sys.exit(rc)
 NOT_IN_THE_PARENT = {"multiprocessing", "tomllib", "dataclasses", "inspect", "socket", "ctypes", "typing",
                      "pickle", "pathlib", "tempfile", "json", "hashlib", "subprocess", "toolchain.compiler",
                      "toolchain.bundle", "toolchain.front", "toolchain.hub", "toolchain.options",
-                     "toolchain.targets", "toolchain.daemon", "toolchain.build.cache", "toolchain.back.msl",
-                     "toolchain._native", "toolchain._native_loader"}
+                     "toolchain.targets", "toolchain.daemon", "toolchain.build.cache", "toolchain.back.msl"}
+# (the native core it does load, first thing: toolchain.head_start makes the hub dialect's glslang texts
+# on a thread while this parent imports, for the worker and the checker it forks)
 # not before the worker forks either (the parent writes the outputs with these)
 NOT_BEFORE_THE_FORK = NOT_IN_THE_PARENT | {"toolchain.atomic"}
 

@@ -555,20 +555,11 @@ def test_a_deferred_check_leaves_the_hlsl_reparse_to_the_checker(monkeypatch):
     assert calls == []
 
 
-def test_the_tables_warmed_ahead_are_the_stages_the_source_has(tmp_path, monkeypatch):
-    """A one-shot compile builds glslang's tables ahead for the stages the source has (a glslang that
-    builds a dialect's tables per stage then finds them built), each (dialect, stage) once a process."""
+def test_each_dialect_and_stage_is_warmed_once_a_process(monkeypatch):
+    """The compile server warms glslang's shared tables per dialect and stage (`warm_glslang`), each
+    (dialect, stage) once a process; a stage a trivial shader cannot warm is refused."""
     from toolchain import _native_loader
-    from toolchain.build_one import hub_stages
 
-    (tmp_path / "a.vert").write_text("#version 450\nvoid main() {}\n")
-    (tmp_path / "only_fs.glsl").write_text("@fs fs\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n@end\n")
-    (tmp_path / "plain.glsl").write_text("#version 330 core\nvoid main() {}\n")
-    assert hub_stages([str(CUBE)]) == ("vertex", "fragment")
-    assert hub_stages([str(tmp_path / "a.vert"), str(tmp_path / "b.frag")]) == ("vertex", "fragment")
-    assert hub_stages([str(tmp_path / "only_fs.glsl")]) == ("fragment",)
-    assert hub_stages([str(tmp_path / "plain.glsl")]) == ("vertex",)  # nothing says: vertex
-    assert hub_stages([str(tmp_path / "missing.glsl")]) == ("vertex",)
     raw = _native_loader.native()._module
     calls = []
     for name in ("glsl_to_spirv", "glsl_check", "hlsl_to_spirv"):

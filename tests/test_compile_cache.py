@@ -196,7 +196,7 @@ def test_spirv_only_loads_no_other_emitter(tmp_path):
 
 
 def test_the_hub_table_warmed_ahead_is_the_dialect_the_hub_parses(tmp_path):
-    from toolchain.build_one import hub_dialect
+    from toolchain.head_start import hub_dialect
 
     (tmp_path / "a.vert").write_text("#version 460\nvoid main() {}\n")
     (tmp_path / "gl.vert").write_text("#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n")

@@ -138,11 +138,17 @@ print(json.dumps({"one_shot": one_shot, "shared": [parse(*c) for c in cases], "b
 
 
 def test_hard_cases_get_the_same_glslang_logs_with_one_shot_tables():
-    r = _run(PARSE_HARD, json.dumps(HARD))
-    # every case but the last two (## and a line continuation: they parse with the shared tables)
-    assert r["built"] == len(HARD) - 2
-    for case, one_shot, shared in zip(HARD, r["one_shot"], r["shared"]):
+    # each case alone (its own table, of exactly its names), then all in one process (a case reuses an
+    # earlier case's table when it spells no built-in function that table left out: a superset)
+    alone = [_run(PARSE_HARD, json.dumps([case])) for case in HARD]
+    assert [a["built"] for a in alone] == [1] * (len(HARD) - 2) + [0, 0]  # (## and a line continuation:
+    # they parse with the shared tables)
+    together = _run(PARSE_HARD, json.dumps(HARD))
+    assert 1 <= together["built"] < len(HARD) - 2  # tables were reused across cases
+    r = {"one_shot": [a["one_shot"][0] for a in alone], "shared": together["shared"]}
+    for case, one_shot, reused, shared in zip(HARD, r["one_shot"], together["one_shot"], r["shared"]):
         assert one_shot == shared, f"{case}: one-shot {one_shot!r}, shared {shared!r}"
+        assert reused == shared, f"{case}: a reused one-shot table gave {reused!r}, shared {shared!r}"
     outcomes = {(c[1], o is None or not str(o).startswith("error:") and not str(o).startswith("ERROR"))
                 for c, o in zip(HARD, r["shared"])}
     assert any(ok for _, ok in outcomes) and any(not ok for _, ok in outcomes)  # both kinds are compared
@@ -163,9 +169,38 @@ print(json.dumps(counts))
 
 
 def test_one_shot_tables_are_reused_for_the_same_names_and_stop_at_the_limit():
-    # a: one table (glslang's preprocessing pass and its parse share it); a again: reused; b: over the
-    # limit of 1, so the shared table; a again: its own table still
+    # a: one table (glslang's preprocessing pass and its parse share it); a again: reused; b (cos, which
+    # a's table left out): over the limit of 1, so the shared table; a again: its own table still
     assert _run(LIMIT) == [0, 1, 1, 1, 1]
+
+
+SUPERSET = r"""
+import json
+from toolchain import _native
+from toolchain._native_loader import warm_glslang
+
+uses = "#version 450\nvoid main() { gl_Position = vec4(sin(1.0), max(2.0, 3.0), 0, 1); }\n"
+other = "#version 450\nvoid main() { gl_Position = vec4(tan(1.0)); }\n"
+_native.glslang_one_shot(True, 3)
+warm_glslang(450, vulkan=True, stage="vertex", words="@vs words: sin cos max #include \\ */ x")
+counts = [_native.glslang_one_shot(True, 3)]
+a = _native.glsl_to_spirv(uses, "vertex").hex()        # spells only built-ins the words cover
+counts.append(_native.glslang_one_shot(True, 3))
+b = _native.glsl_to_spirv(other, "vertex").hex()       # tan: left out of that table
+counts.append(_native.glslang_one_shot(True, 3))
+_native.glslang_one_shot(False)
+print(json.dumps({"counts": counts, "same": [a == _native.glsl_to_spirv(uses, "vertex").hex(),
+                                             b == _native.glsl_to_spirv(other, "vertex").hex()]}))
+"""
+
+
+def test_a_table_built_for_a_superset_of_the_names_is_reused_and_parses_the_same():
+    """warm_glslang(words=…) builds the one-shot table of a shader spelling those words (what a worker does
+    with its source's words); a shader spelling no built-in function it left out reuses it, one that does
+    gets its own; both parse exactly as with the shared table."""
+    r = _run(SUPERSET)
+    assert r["counts"] == [1, 1, 2]
+    assert r["same"] == [True, True]
 
 
 WORKER = r"""
@@ -182,4 +217,92 @@ print(json.dumps({"built": _native.glslang_one_shot(True), "programs": sorted(bu
 def test_the_one_shot_compile_worker_uses_one_shot_tables(tmp_path):
     r = _run(WORKER, "cube.glsl", cwd=SHADERS)
     assert r["programs"] == ["cube"]
-    assert r["built"] >= 2  # the hub's vertex and fragment parses (and the dialect's warm-up)
+    assert r["built"] >= 2  # the hub's vertex and fragment tables (built ahead from the source's words)
+
+
+AHEAD = r"""
+import json, sys
+from toolchain import _native, build_one
+from toolchain.options import CompileOptions
+
+build_one.warm_hub([sys.argv[1]])
+build_one._hub_join()
+ahead = _native.glslang_one_shot(True)
+bundle = build_one.compile_job([sys.argv[1]], CompileOptions(targets=["spirv"]))
+print(json.dumps({"ahead": ahead, "after": _native.glslang_one_shot(True),
+                  "stages": sorted(bundle.programs["cube"].outputs["spirv"])}))
+"""
+
+
+def test_the_hub_parses_reuse_the_tables_built_ahead_from_the_source_words():
+    r = _run(AHEAD, "cube.glsl", cwd=SHADERS)
+    assert r["stages"] == ["fragment", "vertex"]
+    assert r["ahead"] == 2 and r["after"] == 2  # the compile's two parses built no table of their own
+
+
+HLSL_OUTPUTS = r"""
+import json, sys
+from toolchain import _native
+
+items = json.loads(open(sys.argv[1]).read())
+
+def parse(code, stage, entry):
+    try:
+        return _native.hlsl_to_spirv(code, stage, entry).hex()
+    except _native.NativeError as exc:
+        return "error: " + str(exc)
+
+_native.glslang_one_shot(True, 60000)
+one_shot = [parse(*i) for i in items]
+built = _native.glslang_one_shot(False)
+print(json.dumps({"one_shot": one_shot, "shared": [parse(*i) for i in items], "built": built}))
+"""
+
+HLSL_HARD = [  # (code, stage, entry): methods (declared as __BI_ + the name), intrinsics, errors
+    ("Texture2D t : register(t0); SamplerState s : register(s0);\n"
+     "float4 main(float2 uv : TEXCOORD0) : SV_Target { return t.Sample(s, uv) + t.SampleLevel(s, uv, 0); }\n",
+     "fragment", "main"),
+    ("Texture2D t : register(t0);\nfloat4 main(float4 p : SV_Position) : SV_Target { uint w, h; t.GetDimensions(w, h);\n"
+     "  return t.Load(int3(p.xy, 0)) * w; }\n", "fragment", "main"),
+    ("StructuredBuffer<float4> b : register(t0);\nfloat4 main(uint i : SV_VertexID) : SV_Position { uint n, s;\n"
+     "  b.GetDimensions(n, s); return b[i % n]; }\n", "vertex", "main"),
+    ("float4x4 m; float4 main(float4 p : POSITION) : SV_Position { return mul(m, p) + saturate(p) + lerp(p, p, 0.5); }\n",
+     "vertex", "main"),
+    ("float4 main() : SV_Target { return t.Sample(1.0); }\n", "fragment", "main"),  # no such object
+    ("float4 main() : SV_Target { return mul(1.0); }\n", "fragment", "main"),  # no matching overload
+    ("float4 main() : SV_Target { return float4(foo(1.0), 0, 0, 1); }\n", "fragment", "main"),  # undeclared
+    ("float4 main(float4 p : SV_Position) : SV_Target { clip(p.x); return ddx(p) + fwidth(p); }\n", "fragment", "main"),
+]
+
+
+def _hlsl_outputs() -> list[tuple[str, str, str]]:
+    """Every HLSL output (hlsl5, hlsl6) of the bundled and corpus shaders that compile to it."""
+    from toolchain.build_one import compile_bundle
+    from toolchain.errors import PrismError
+    from toolchain.options import CompileOptions
+
+    items = []
+    for sources in _program_sources():
+        for target in ("hlsl5", "hlsl6"):
+            try:
+                bundle = compile_bundle(sources, CompileOptions(targets=[target], msl_check=False))
+            except PrismError:  # (the target cannot express it)
+                continue
+            items += [(out.code, stage, out.entry) for p in bundle.programs.values()
+                      for stage, out in p.outputs[target].items()]
+    return items
+
+
+def test_every_hlsl_output_and_hard_case_reparses_the_same_with_one_shot_tables(tmp_path):
+    outputs = _hlsl_outputs()
+    assert len(outputs) > 200
+    items = outputs + HLSL_HARD
+    (tmp_path / "items.json").write_text(json.dumps(items))
+    r = _run(HLSL_OUTPUTS, str(tmp_path / "items.json"))
+    assert 20 < r["built"] < len(items) // 2  # one-shot tables really used, and reused (an output spelling
+    # no built-in function an earlier table left out uses that table)
+    for item, one_shot, shared in zip(items, r["one_shot"], r["shared"]):
+        assert one_shot == shared, f"{item[0][:200]}: one-shot {one_shot[:300]!r}, shared {shared[:300]!r}"
+    assert not any(s.startswith("error:") for s in r["shared"][:len(outputs)])  # the outputs parse
+    hard = r["shared"][len(outputs):]
+    assert [s.startswith("error:") for s in hard] == [False, False, False, False, True, True, True, False]

@@ -81,14 +81,14 @@ class _Tracked:
         return call
 
 
-_warmed: set[tuple[str, int, bool, str]] = set()
+_warmed: set[tuple[str, int, bool, str, str]] = set()
 _HLSL_WARM = "float4 main() : SV_Position { return float4(0, 0, 0, 1); }\n"
 _HLSL_WARM_FRAGMENT = "float4 main() : SV_Target { return float4(0, 0, 0, 1); }\n"
 WARM_STAGES = ("vertex", "fragment")  # the stages a trivial `void main() {}` warms
 
 
 def warm_glslang(version: int = 450, es: bool = False, vulkan: bool = False, hlsl: bool = False,
-                 stage: str = "vertex") -> None:
+                 stage: str = "vertex", words: str = "") -> None:
     """Build glslang's built-in symbol table of one dialect now, at most once per process (glslang keeps
     it for the process: the first parse of a dialect costs ~10-100 ms, later ones nothing; a fork
     inherits it). `vulkan`: the Vulkan-rules table of the hub (`glsl_to_spirv`); `hlsl`: the HLSL front
@@ -96,16 +96,23 @@ def warm_glslang(version: int = 450, es: bool = False, vulkan: bool = False, hls
     (`glsl_check`). `stage` (one of WARM_STAGES): a glslang that builds a dialect's tables per stage on
     that stage's first parse builds that stage's (one that builds them all at once: the rest costs
     nothing). The call is a fixed trivial source, so it goes to the raw module without a breadcrumb: it
-    may run on a thread beside a tracked call without hiding that call's budget."""
+    may run on a thread beside a tracked call without hiding that call's budget. `words` (GLSL only):
+    with glslang's one-shot tables on, the table built is one for a shader spelling every word of
+    `words` (put in a comment of the trivial source), which later shaders spelling no other built-in
+    function reuse (native/vendor/glslang-sys/PRISM_PATCHES.md, patch 4)."""
     if stage not in WARM_STAGES:
         raise ValueError(f"warm_glslang: stage {stage!r} is not one of {', '.join(WARM_STAGES)}")
     kind = "hlsl" if hlsl else "vulkan" if vulkan else "gl"
-    key = (kind, 0 if hlsl else int(version), bool(es) and not hlsl, stage)
+    key = (kind, 0 if hlsl else int(version), bool(es) and not hlsl, stage, words)
     if key in _warmed:
         return
     _warmed.add(key)
     raw = native()._module
     src = f"#version {key[1]}{' es' if key[2] else ''}\nvoid main() {{}}\n"
+    if words:  # (what would make glslang's name collection give up, or end the comment, goes)
+        clean = words.replace("\\", " ").replace("#", " ").replace("*/", " ").replace("\0", " ")
+        clean = clean.encode("ascii", "replace").decode("ascii")
+        src += f"/* {clean} */\n"
     if hlsl:
         raw.hlsl_to_spirv(_HLSL_WARM if stage == "vertex" else _HLSL_WARM_FRAGMENT, stage)
     elif vulkan:

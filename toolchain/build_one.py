@@ -19,101 +19,32 @@ def compile_job(sources: list[str], options) -> object:
     return compile_source(sources, options)
 
 
-_VERSION = re.compile(rb"^[ \t]*#[ \t]*version[ \t]+(\d+)", re.M)
-
-
-def hub_dialect(sources: list[str]) -> int | None:
-    """The GLSL version glslang will parse the hub stages of `sources` at (a guess from the first file:
-    annotated and GL-style sources become `#version 450`, a Vulkan stage file keeps a higher version;
-    None for WGSL, which naga reads). A wrong guess costs only a table built for nothing."""
-    first = sources[0]
-    if first.lower().endswith(".wgsl"):
-        return None
-    try:  # never blocks: a FIFO or a device is not read (the front end refuses it with a located error)
-        fd = os.open(first, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
-    except (OSError, ValueError):
-        return None
-    try:
-        if not stat.S_ISREG(os.fstat(fd).st_mode):
-            return None
-        m = _VERSION.search(os.read(fd, 1 << 16))
-    except OSError:
-        return None
-    finally:
-        os.close(fd)
-    return max(450, int(m.group(1))) if m and first.lower().endswith(_STAGE_FILES) else 450
-
-
-_STAGE_FILES = (".vert", ".frag", ".comp", ".geom")
-_STAGE_OF_FILE = {".vert": "vertex", ".vs": "vertex", ".vsh": "vertex",
-                  ".frag": "fragment", ".fs": "fragment", ".fsh": "fragment"}
-_ANNOTATED_STAGE = re.compile(rb"^[ \t]*(?:#[ \t]*pragma[ \t]+(?:sokol|prism)[ \t]+)?@(vs|fs)\b", re.M)
-
-
-def hub_stages(sources: list[str]) -> tuple[str, ...]:
-    """The stages of `sources` whose glslang tables are worth building ahead (a guess: the vertex and
-    fragment stages a stage file's suffix or an annotated source's @vs/@fs blocks name; vertex when
-    nothing says). A glslang that builds a dialect's tables per stage builds them on that stage's first
-    parse; a wrong guess costs only a table built for nothing."""
-    found = {_STAGE_OF_FILE[ext] for ext in (os.path.splitext(s)[1].lower() for s in sources) if ext in _STAGE_OF_FILE}
-    if not found and sources and sources[0].lower().endswith(".glsl"):
-        try:  # (a regular file only, as hub_dialect reads it)
-            fd = os.open(sources[0], os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
-        except (OSError, ValueError):
-            fd = None
-        if fd is not None:
-            try:
-                if stat.S_ISREG(os.fstat(fd).st_mode):
-                    tags = {m.group(1) for m in _ANNOTATED_STAGE.finditer(os.read(fd, 1 << 16))}
-                    found = {{b"vs": "vertex", b"fs": "fragment"}[t] for t in tags}
-            except OSError:
-                pass
-            finally:
-                os.close(fd)
-    return tuple(st for st in ("vertex", "fragment") if st in found) or ("vertex",)
-
-
 _warming = False  # this process has started building the hub's glslang tables (`warm_hub`)
+_hub_join = None  # waits for `warm_hub`'s thread (the compile never needs to: glslang's lock orders them)
 
 
 def warm_hub(sources: list[str]) -> None:
     """In a fresh worker, once: switch glslang's one-shot built-in tables on (the worker runs one job:
     each GLSL parse gets a table of only the built-in functions its shader names, ~1/8 of the set-up
     of the shared table, which pays only over many parses: native/vendor/glslang-sys/PRISM_PATCHES.md,
-    patch 4), and let glslang make what is left of that set-up, the hub dialect's built-in texts, on a
-    thread (the GIL released) while Python imports the compiler, so the two overlap. Returns when the
-    thread has loaded the native core and is about to enter glslang (else it would wait for the GIL
-    behind the imports)."""
+    patch 4), and let glslang make what is left of that set-up on a thread while Python imports the
+    compiler (`toolchain.head_start`): the hub dialect's built-in texts (unless this process was forked
+    with them made) and, for each hub stage, a one-shot table for a shader spelling every word of the
+    first source, which the stages' parses reuse."""
     global _warming
     if _warming:
         return
     _warming = True
-    import threading
-
     from .dataclass_codes import install
     from .deferred import defer
+    from .head_start import hub_dialect, hub_words, warm_beside
 
     defer()  # stdlib modules the imports below import but a compile never uses: loaded on first use
     install()  # the compiler's dataclasses: their generated methods' code as compiled before
-
     version = hub_dialect(sources)
     if version is not None:
-        from ._native_loader import native, warm_glslang
-
-        entering = threading.Event()
-
-        def warm() -> None:
-            try:
-                native().glslang_one_shot(True)
-                entering.set()
-                warm_glslang(version, vulkan=True)  # (the texts are the dialect's: one stage makes them)
-            except BaseException:  # noqa: BLE001 - only a head start: the compile itself reports any failure
-                pass
-            finally:
-                entering.set()
-
-        threading.Thread(target=warm, daemon=True).start()
-        entering.wait()
+        global _hub_join
+        _hub_join = warm_beside(version, *hub_words(sources))
 
 
 def isolated_compile_job(sources: list[str], options) -> object:
@@ -152,7 +83,7 @@ def compile_bundle(sources: list[str], options, *, isolate: bool = False, beside
     from .pool import run_jobs
 
     # The GLSL/HLSL re-parse runs in a second process, its tables built while the compile worker runs.
-    checker = Checker(targets_mod.resolve(options.targets), stages=hub_stages(sources))
+    checker = Checker(targets_mod.resolve(options.targets))
     deferred = dataclasses.replace(options, defer_glsl_checks=checker.proc is not None)
     jobs = run_jobs(isolated_compile_job, [(tuple(sources), (list(sources), deferred))], workers=1,
                     describe=lambda key: ", ".join(key), started=[worker] if worker is not None else ())
@@ -238,26 +169,23 @@ _early = None  # in the parent of a one-shot compile: (worker, the checker's cha
 
 def fork_early(args: list[str]) -> None:
     """In `prism compile ARGS` (`args`, as given), before the command line is parsed: fork the worker of
-    the one-shot compile now, when this compile can only be one (no compile server: PRISM_NO_DAEMON or
-    --no-daemon, not in a server; no result cache: PRISM_NO_CACHE or --no-cache), so that its imports and the hub's glslang tables overlap this
-    process's parsing of the options. The checker's channel is made first (the worker streams to it;
-    the checker, forked later, holds the other end). `compile_outputs_to_dir` takes the worker; any other
-    path (a cache hit, --keep-going, an error) leaves it to `drop_early`."""
+    the one-shot compile now, when this compile can only be one (`head_start.one_shot_only`; not in a
+    compile server), so that its imports overlap this process's parsing of the options. The checker's
+    channel is made first (the worker streams to it; the checker, forked later, holds the other end).
+    `compile_outputs_to_dir` takes the worker; any other path (--keep-going, an error) leaves it to
+    `drop_early`."""
     global _early
     import sys
 
-    if _early is not None or f"{__package__}.daemon" in sys.modules:
+    from .head_start import one_shot_only, source_guess
+
+    if _early is not None or f"{__package__}.daemon" in sys.modules or not one_shot_only(args):
         return
-    off = ("", "0")  # (how toolchain.daemon.enabled and compile_cache.enabled read their variables)
-    if os.environ.get("PRISM_NO_DAEMON", "") in off and "--no-daemon" not in args:
-        return  # a compile server may answer
-    if os.environ.get("PRISM_NO_CACHE", "") in off and "--no-cache" not in args:
-        return  # the result cache may answer (a hit imports no worker machinery)
     from .forked import channel
     from .pool import start_worker
 
     ends = channel()
-    guess = _source_guess(args)
+    guess = source_guess(args)
 
     def head_start() -> None:
         global _checker_conn
@@ -267,15 +195,6 @@ def fork_early(args: list[str]) -> None:
         from . import compiler  # noqa: F401 - the job's imports, while the parent parses the command line
 
     _early = (start_worker(outputs_job, head_start), ends)
-
-
-def _source_guess(args: list[str]) -> list[str]:
-    """The first argument naming a regular file (the first source, unless an option's value comes
-    first: the hub dialect guessed from it is only a head start, `hub_dialect`)."""
-    for a in args:
-        if a[:1] != "-" and os.path.isfile(a):
-            return [a]
-    return ["-"]
 
 
 def drop_early() -> None:
@@ -300,13 +219,12 @@ def compile_outputs_to_dir(sources: list[str], out_dir: str, options: dict, *, d
     from .back.glsl_check import Checker
     from .pool import run_jobs, start_worker
 
-    stages = hub_stages(sources)
     if _early is not None:
         worker, ends = _early
         _early = None
-        checker = Checker.of_names(options.get("targets"), stages=stages, ends=ends, worker=worker.conn)
+        checker = Checker.of_names(options.get("targets"), ends=ends, worker=worker.conn, sources=sources)
     else:
-        checker = Checker.of_names(options.get("targets"), stages=stages)
+        checker = Checker.of_names(options.get("targets"), sources=sources)
         conn = checker.conn if checker.proc is not None else None
 
         def head_start() -> None:

@@ -6,9 +6,15 @@ An unexpected exception is a bug in Prism, not in the user's shader: exit status
 the traceback saved to a file (`PRISM_TRACEBACK=1` prints it instead)."""
 from __future__ import annotations
 
-import argparse
-import importlib
 import sys
+
+if sys.argv[1:2] == ["compile"]:  # first thing: a one-shot compile's glslang texts on the second core
+    from .head_start import start as _head_start
+
+    _head_start(sys.argv[2:])
+
+import argparse  # noqa: E402 - after the head start
+import importlib  # noqa: E402
 
 from .site_packages import ensure_site  # noqa: F401 - also `toolchain.cli.ensure_site` for the commands
 

@@ -102,6 +102,9 @@ class Child:
     """A forked child running `target(*args)`; `sentinel` (a file descriptor) turns readable when it exits."""
 
     def __init__(self, target, args: tuple = ()):
+        head_start = sys.modules.get(f"{__package__}.head_start")
+        if head_start is not None:  # never fork beside its glslang thread (the child would copy its locks held)
+            head_start.join()
         r, w = os.pipe()
         self._code: int | None = None
         self.pid = os.fork()

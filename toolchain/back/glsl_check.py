@@ -1,10 +1,10 @@
 """The glslang re-parse of emitted GLSL/ESSL and HLSL, run in a process of its own beside the compile.
 
-A one-shot `prism compile` forks this checker beside the compile worker. Its GL/ES re-parses use
-glslang's one-shot tables (each parse a table of only the built-in functions its source names:
-native/vendor/glslang-sys/PRISM_PATCHES.md, patch 4), a few ms each, not the ~80 ms of GL 450's shared
-table; it makes those dialects' built-in texts (most of a one-shot table's cost) and the HLSL front
-end's tables on the second core while the worker compiles, then re-parses the outputs it is sent: the
+A one-shot `prism compile` forks this checker beside the compile worker. Its GL/ES and HLSL re-parses
+use glslang's one-shot tables (each parse a table of only the built-in functions its source names:
+native/vendor/glslang-sys/PRISM_PATCHES.md, patch 4), a few ms each, not the ~80 ms of GL 450's (or
+~20 ms of HLSL's) shared table; it makes those dialects' built-in texts (most of a one-shot table's
+cost) on the second core while the worker compiles, then re-parses the outputs it is sent: the
 worker streams each target's as soon as it has emitted them (`stream_to`, `stream`, `stream_end`), so
 the re-parse overlaps the rest of the compile. Results are exactly those of the in-line checks (the emitters' own, which a compile
 without a checker runs: `CompileOptions.defer_glsl_checks` says the caller runs them here instead).
@@ -17,6 +17,8 @@ from ..errors import Diagnostic, PrismError, error
 from ..forked import Child, channel, wait
 
 GL_EMITTER, HLSL_EMITTER = "spirv_cross_glsl", "spirv_cross_hlsl"
+ONE_SHOT_LIMIT = 8  # (a shared table costs about eight one-shot ones)
+CHECKER_NICE = 5  # the checker's scheduling priority below the compile worker's
 
 
 def plan(targets) -> tuple[list[tuple[int, bool]], bool, dict[str, str]]:
@@ -32,12 +34,13 @@ def plan(targets) -> tuple[list[tuple[int, bool]], bool, dict[str, str]]:
     return dialects, hlsl, {t.name: t.emitter for t in targets if t.emitter in (GL_EMITTER, HLSL_EMITTER)}
 
 
-def _checker(conn, dialects: list[tuple[int, bool]] | None, hlsl: bool, stages: tuple[str, ...], parent: int,
-             names: list[str] | None = None, worker=None) -> None:
+def _checker(conn, dialects: list[tuple[int, bool]] | None, hlsl: bool, parent: int,
+             names: list[str] | None = None, worker=None, sources: list[str] | None = None) -> None:
     """The checker process. `dialects` None: it reads the profiles of the targets `names` (None: the
     defaults) itself and plans from them (nothing to re-parse, or a profile error: it exits; the
     compile reports that error). `worker`: the parent's channel to a worker forked before this
-    process, closed here (that worker sees the parent's end of the pipes only)."""
+    process, closed here (that worker sees the parent's end of the pipes only). `sources`: the
+    compile's, whose words the GL/ES one-shot tables built ahead cover (`head_start.hub_words`)."""
     import faulthandler
 
     from ..pool import harden_worker
@@ -45,6 +48,10 @@ def _checker(conn, dialects: list[tuple[int, bool]] | None, hlsl: bool, stages: 
     if worker is not None:
         worker.close()
     harden_worker(parent)  # dies with `prism compile`, does not hold its stdout
+    try:  # what it makes ahead waits for the worker's imports and compile on a busy machine, not the reverse
+        os.nice(CHECKER_NICE)
+    except OSError:
+        pass
     faulthandler.disable()
     from ..dataclass_codes import install
     from ..deferred import defer
@@ -63,15 +70,23 @@ def _checker(conn, dialects: list[tuple[int, bool]] | None, hlsl: bool, stages: 
     from .._native_loader import native, warm_glslang
 
     n = native()
-    # the GL/ES re-parses (one per dialect and stage) use glslang's one-shot tables (PRISM_PATCHES.md,
-    # patch 4: ~1/8 of a shared table's set-up), the dialects' texts made now; the HLSL front end has
-    # none: its tables are built now
-    n.glslang_one_shot(True)
+    # the re-parses use glslang's one-shot tables (PRISM_PATCHES.md, patch 4: ~1/8 of a shared table's
+    # set-up), each dialect's texts made now (one stage makes them). Up to ONE_SHOT_LIMIT tables per dialect
+    # and stage: a dialect two targets share (HLSL's, for hlsl5 and hlsl6) gets a table per target and
+    # stage, and a shader's preprocessing pass may spell other names than its parse.
+    n.glslang_one_shot(True, ONE_SHOT_LIMIT)
     for version, es in dialects:
         warm_glslang(version, es)
     if hlsl:
-        for stage in stages:
-            warm_glslang(hlsl=True, stage=stage)
+        warm_glslang(hlsl=True)
+    if sources:  # then, while the worker compiles, the GL/ES tables of each stage for the source's words:
+        # an output spelling no other built-in function reuses them (an emitter's own calls build anew)
+        from ..head_start import hub_words
+
+        words, stages = hub_words(sources)
+        for version, es in dialects if words else ():
+            for stage in stages:
+                warm_glslang(version, es, stage=stage, words=words)
     answers = []
     while True:  # batches of items, as they are emitted; None ends them
         try:
@@ -151,12 +166,10 @@ def _reparse(n, emitter: str, code: str, stage: str, entry: str) -> str | None:
 
 class Checker:
     """A forked checker process for the GLSL dialects and HLSL of `targets` (Target profiles); it makes
-    the dialects' glslang built-in texts and the HLSL front end's tables for `stages` (of
-    `toolchain._native_loader.WARM_STAGES`) ahead. `Checker.of_names`
+    their glslang built-in texts ahead. `Checker.of_names`
     forks one that reads the profiles itself (this process need not load them)."""
 
-    def __init__(self, targets, stages: tuple[str, ...] = ("vertex",), *, names=None, by_name: bool = False,
-                 ends=None, worker=None):
+    def __init__(self, targets, *, names=None, by_name: bool = False, ends=None, worker=None, sources=None):
         if by_name:
             self.dialects, self.hlsl, self.emitters = None, False, None
         else:
@@ -165,22 +178,20 @@ class Checker:
         self.sent = self.answered = False
         if by_name or self.emitters:
             self.conn, child = ends or channel()
-            self.proc = Child(_checker, (child, self.dialects, self.hlsl, tuple(stages), os.getpid(), names,
-                                         worker))
+            self.proc = Child(_checker, (child, self.dialects, self.hlsl, os.getpid(), names, worker, sources))
             child.close()
         elif ends:
             for end in ends:
                 end.close()
 
     @classmethod
-    def of_names(cls, names: list[str] | None, stages: tuple[str, ...] = ("vertex",), *, ends=None,
-                 worker=None) -> Checker:
+    def of_names(cls, names: list[str] | None, *, ends=None, worker=None, sources=None) -> Checker:
         """A checker for the targets named `names` (None: the defaults), their profiles read in the
         checker. Whoever holds its `conn` in a process forked after it sends the items (`stream_to`,
         `stream`, `stream_end`); `expect()` then tells this object an answer is coming. `ends`: the
         channel to use, made before that process forked (`toolchain.build_one.fork_early`; `worker`, this
-        process's channel to it, is closed in the checker)."""
-        return cls(None, stages, names=names, by_name=True, ends=ends, worker=worker)
+        process's channel to it, is closed in the checker). `sources`: see `_checker`."""
+        return cls(None, names=names, by_name=True, ends=ends, worker=worker, sources=sources)
 
     def check(self, bundle, source: str) -> None:
         """Re-parse every GLSL and HLSL output of `bundle`; raise the same error the in-line check would."""
