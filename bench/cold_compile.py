@@ -31,7 +31,13 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-ENTRY = "import sys; from toolchain.cli import main; sys.exit(main())"
+ENTRY = "from toolchain.cli import run; run()"  # (what ./prism runs; a tree without `run`, older, gets OLD_ENTRY)
+OLD_ENTRY = "import sys; from toolchain.cli import main; sys.exit(main())"
+
+
+def entry(root: Path) -> str:
+    """The command line entry of the package under `root`, as ./prism of that revision runs it."""
+    return ENTRY if "\ndef run(" in (root / "toolchain" / "cli.py").read_text() else OLD_ENTRY
 
 # Run as `python -S TRACER LOG ARGS…` with PYTHONPATH=ROOT: the compile, with its process events logged.
 TRACER = r'''
@@ -135,7 +141,8 @@ sys.meta_path.insert(0, OnImport())
 from toolchain.cli import main
 rc = main()
 log("exit")
-sys.exit(rc)
+sys.stdout.flush(); sys.stderr.flush()
+os._exit(rc)  # (as toolchain.cli.run ends a compile)
 '''
 
 
@@ -158,7 +165,7 @@ def cold(root: Path, sources: list[str], out: str, cwd: Path) -> tuple[float, fl
     env.update(PYTHONPATH=str(root), PRISM_NO_DAEMON="1", PRISM_NO_CACHE="1")
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    r = subprocess.run([sys.executable, "-S", "-c", ENTRY, "compile", *sources, "--no-cache", "-q", "-o", out],
+    r = subprocess.run([sys.executable, "-S", "-c", entry(root), "compile", *sources, "--no-cache", "-q", "-o", out],
                        cwd=cwd, env=env, capture_output=True, text=True)
     wall = (time.perf_counter() - t0) * 1000
     after = resource.getrusage(resource.RUSAGE_CHILDREN)

@@ -195,7 +195,7 @@ def cube_rows(cube: Path, tmp: Path, repeat: int) -> dict[str, tuple[list[float]
     if FRONT_DOOR.is_file():
         ready = ROOT / ".prism-ready"
         py = ready.read_text().splitlines()[0] if ready.is_file() else sys.executable
-        python_hit = [py, "-S", "-c", "import sys; from toolchain.cli import main; sys.exit(main())", "compile",
+        python_hit = [py, "-S", "-c", "from toolchain.cli import run; run()", "compile",
                       str(cube), "-q", "-o", str(tmp / "cube-hit-python")]
     for mode, e in env.items():  # prime: a server left behind, a cache filled, the MSL verdicts cached
         r = subprocess.run(prism + ["-o", str(outs[mode])], env=e, capture_output=True, text=True)

@@ -105,7 +105,7 @@ def overlay(so: Path, where: Path) -> Path:
 def compile_cube(tree: Path, out: Path) -> float:
     """Wall milliseconds of one cold `prism compile` of the cube (what ./prism execs) from `tree`."""
     env = dict(os.environ, PRISM_NO_DAEMON="1", PYTHONPATH=str(tree))
-    cmd = [sys.executable, "-S", "-c", "import sys; from toolchain.cli import main; sys.exit(main())",
+    cmd = [sys.executable, "-S", "-c", "from toolchain.cli import run; run()",
            "compile", str(ROOT / "shaders" / "cube.glsl"), "--no-cache", "-q", "-o", str(out)]
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True, env=env, cwd=tree)

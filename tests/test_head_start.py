@@ -44,7 +44,9 @@ def test_the_parent_makes_the_hub_texts_before_it_forks(tmp_path):
     (tmp_path / "cube.glsl").write_text((SHADERS / "cube.glsl").read_text())
     r, seen = _run(tmp_path, "cube.glsl", "-q", "-o", "out", PRISM_NO_DAEMON="1", PRISM_NO_CACHE="1")
     assert r.returncode == 0, r.stderr
-    assert seen["first"] == {"warmed": [["vulkan", 450, False, "vertex", False]], "joined": True}
+    # the hub dialect's texts and its two stages' tables for the source's words, joined before the fork
+    assert seen["first"] == {"warmed": [["vulkan", 450, False, "fragment", True], ["vulkan", 450, False, "vertex", True]],
+                             "joined": True}
     assert (tmp_path / "out" / "cube.frag.glsl450.glsl").is_file()
 
 

@@ -141,5 +141,24 @@ def internal_error_message(exc: BaseException, command: str) -> str:
     return f"{head} ({where}; PRISM_TRACEBACK=1 prints it; please report it)"
 
 
+def run() -> None:
+    """The `prism` program (./prism, the native front door's fallback, the installed script): `main()`,
+    then exit with its status. `prism compile` leaves once its output is flushed (os._exit): the
+    interpreter's teardown (every module, the native core's tables) is only a wait for its caller, and
+    a one-shot compile has written and closed its files by then. Other commands exit as usual."""
+    rc = main()
+    if sys.argv[1:2] == ["compile"]:
+        import os
+
+        try:
+            sys.stdout.flush()
+            sys.stderr.flush()
+        except (OSError, ValueError):  # (a reader that left: the usual exit reports nothing either)
+            pass
+        else:
+            os._exit(rc)
+    sys.exit(rc)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

@@ -5,10 +5,11 @@ glslang's one-shot built-in tables (native/vendor/glslang-sys/PRISM_PATCHES.md, 
 sizeable cost per dialect, its built-in texts (~8 ms for Vulkan 450). A compile worker makes them
 beside the compiler's imports (`toolchain.build_one.warm_hub`). A one-shot `prism compile` that can only
 be one (`one_shot_only`: no compile server, no result cache) does better: `toolchain.cli` calls `start`
-before it imports anything else, so the texts are made on the second core while the parent imports and
-parses its command line, which leaves that core otherwise idle; its worker and checker, forked after
-`join()` (every fork through `toolchain.forked` joins first: a fork beside a running glslang thread
-would copy its locks held), inherit them.
+before it imports anything else, so the texts, and the one-shot tables of the hub stages for a shader
+spelling every word of the first source (which the compile's own parses then reuse), are made on the
+second core while the parent imports, which leaves that core otherwise idle; its worker and checker,
+forked after `join()` (every fork through `toolchain.forked` joins first: a fork beside a running
+glslang thread would copy its locks held), inherit them.
 
 Nothing here imports more than the native core: it runs before the command line module's imports.
 """
@@ -134,15 +135,17 @@ def hub_words(sources: list[str]) -> tuple[str, tuple[str, ...]]:
 
 
 def start(args: list[str]) -> None:
-    """In `prism compile ARGS` (`args`: what follows `compile`), first thing: the hub dialect's texts on a
-    thread, when this can only be a one-shot compile (`one_shot_only`)."""
+    """In `prism compile ARGS` (`args`: what follows `compile`), first thing: the hub dialect's texts and
+    its stages' one-shot tables for the first source's words (`warm_beside`, `hub_words`) on a thread,
+    when this can only be a one-shot compile (`one_shot_only`)."""
     global _join
     if _join is not None or not one_shot_only(args):
         return
-    version = hub_dialect(source_guess(args))
+    sources = source_guess(args)
+    version = hub_dialect(sources)
     if version is not None:
         try:
-            _join = warm_beside(version)
+            _join = warm_beside(version, *hub_words(sources))
         except Exception:  # noqa: BLE001 - no native core: the compile reports it
             _join = None
 

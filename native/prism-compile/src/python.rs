@@ -4,7 +4,7 @@ use std::ffi::OsString;
 use std::os::unix::process::CommandExt;
 use std::process::Command;
 
-const MAIN: &str = "import sys; from toolchain.cli import main; sys.exit(main())";
+const MAIN: &str = "from toolchain.cli import run; run()";
 
 /// Replace this process with `PRISM_PY -S -c MAIN compile ARGS...` (PYTHONPATH led by the install root).
 pub fn exec(args: &[OsString]) -> ! {
