@@ -294,21 +294,26 @@ LIGHT_PROBE = """
 import os, sys
 seen = {}
 real_fork = os.fork
+def executed():  # (a module toolchain.deferred put in sys.modules but nothing used is not counted)
+    return sorted(m for m, mod in sys.modules.items()
+                  if not getattr(getattr(mod, "__dict__", {}).get("__getattr__"), "deferred", False))
 def fork():
     pid = real_fork()
     if pid:
-        seen.setdefault("fork", sorted(sys.modules))
+        seen.setdefault("fork", executed())
     return pid
 os.fork = fork
 from toolchain.cli import main
 rc = main(sys.argv[1:])
-seen["exit"] = sorted(sys.modules)
+seen["exit"] = executed()
 import json
 print(json.dumps(seen))
 sys.exit(rc)
 """
-# never imported by that parent (each made lazy for it; a regression brings back its milliseconds)
-NOT_IN_THE_PARENT = {"multiprocessing", "tomllib", "dataclasses", "inspect", "socket", "ctypes", "typing",
+# never imported by that parent (each made lazy for it; a regression brings back its milliseconds).
+# (dataclasses is: the parent imports it for its worker and checker while its head start's glslang thread
+# runs, toolchain.build_one.fork_early; inspect, which dataclasses imports, stays unexecuted.)
+NOT_IN_THE_PARENT = {"multiprocessing", "tomllib", "inspect", "socket", "ctypes", "typing",
                      "pickle", "pathlib", "tempfile", "json", "hashlib", "subprocess", "toolchain.compiler",
                      "toolchain.bundle", "toolchain.front", "toolchain.hub", "toolchain.options",
                      "toolchain.targets", "toolchain.daemon", "toolchain.build.cache", "toolchain.back.msl"}
@@ -341,8 +346,8 @@ def test_the_one_shot_compiles_parent_stays_light(tmp_path):
 
 
 def test_the_light_parent_check_sees_a_heavy_import():
-    assert _loaded(["re", "dataclasses", "toolchain.front.model", "toolchain.cli"], NOT_IN_THE_PARENT) == \
-        ["dataclasses", "toolchain.front.model"]
+    assert _loaded(["re", "tomllib", "toolchain.front.model", "toolchain.cli"], NOT_IN_THE_PARENT) == \
+        ["tomllib", "toolchain.front.model"]
 
 
 def test_help_imports_no_compile_machinery():

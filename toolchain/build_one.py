@@ -181,9 +181,15 @@ def fork_early(args: list[str]) -> None:
 
     if _early is not None or f"{__package__}.daemon" in sys.modules or not one_shot_only(args):
         return
+    from .dataclass_codes import install
+    from .deferred import defer
     from .forked import channel
     from .pool import start_worker
 
+    # what the worker and the checker both do first, done once here for both to inherit, while the head
+    # start's thread (toolchain.head_start) still runs: the fork waits for it anyway
+    defer()
+    install()
     ends = channel()
     guess = source_guess(args)
 
