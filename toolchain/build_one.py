@@ -35,7 +35,7 @@ def warm_hub(sources: list[str]) -> None:
     if _warming:
         return
     _warming = True
-    from .dataclass_codes import install
+    from .start_codes import install
     from .deferred import defer
     from .head_start import hub_dialect, hub_words, warm_beside
 
@@ -181,7 +181,7 @@ def fork_early(args: list[str]) -> None:
 
     if _early is not None or f"{__package__}.daemon" in sys.modules or not one_shot_only(args):
         return
-    from .dataclass_codes import install
+    from .start_codes import install
     from .deferred import defer
     from .forked import channel
     from .pool import start_worker

@@ -8,7 +8,7 @@ runs while compiling a shader. `defer()` puts each not yet imported module in `s
 real module object, found but not executed: `import inspect` binds it at no cost, and the first
 attribute it lacks (PEP 562's module `__getattr__`) executes it in place, so every importer holds the
 one real module, complete, from then on. The one-shot compile's worker and checker call it before
-their imports (`toolchain.dataclass_codes.install`); nothing else does.
+their imports (`toolchain.start_codes.install`); nothing else does.
 """
 from __future__ import annotations
 

@@ -15,7 +15,7 @@ STAGES = ("base", "front", "hub", "back", "pipeline", "driver", "render", "repor
 LAYER = {
     "toolchain.errors": "base", "toolchain.atomic": "base", "toolchain.targets": "base",
     "toolchain.options": "base", "toolchain._native_loader": "base", "toolchain.pool": "base",
-    "toolchain.forked": "base", "toolchain.profile_toml": "base", "toolchain.dataclass_codes": "base",
+    "toolchain.forked": "base", "toolchain.profile_toml": "base", "toolchain.start_codes": "base",
     "toolchain.deferred": "base", "toolchain.head_start": "base",
     "toolchain.layers": "base", "toolchain.identity": "base", "toolchain.version": "base",
     "toolchain.site_packages": "base",

@@ -53,7 +53,7 @@ def _checker(conn, dialects: list[tuple[int, bool]] | None, hlsl: bool, parent: 
     except OSError:
         pass
     faulthandler.disable()
-    from ..dataclass_codes import install
+    from ..start_codes import install
     from ..deferred import defer
 
     defer()  # (as the worker: toolchain/deferred.py)
