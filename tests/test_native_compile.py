@@ -336,3 +336,46 @@ def test_the_launcher_runs_python_when_the_binary_is_missing(project, tmp_path):
                            cwd=project, env=env, capture_output=True, text=True, timeout=300)
         assert r.returncode == 0 and r.stderr.startswith("prism: cube.glsl: 1 program(s)"), r.stderr
         assert "prism-compile" not in r.stderr and (project / "out" / "manifest.json").is_file()
+
+
+def _checkout_with_front_door(front: Path, co: Path) -> None:
+    """A checkout whose set-up is recorded (ci/ready's facts) with the front door built, ci/bootstrap a stub
+    that says it ran and fails; its native/prism-compile/src a copy of its own (a file may be added)."""
+    (co / "ci").mkdir(parents=True)
+    shutil.copy(ROOT / "prism", co / "prism")
+    for f in ("ready", "native-cache"):
+        shutil.copy(ROOT / "ci" / f, co / "ci" / f)
+    (co / "ci" / "bootstrap").write_text("#!/bin/sh\necho 'the set-up changed: ci/bootstrap ran' >&2\nexit 1\n")
+    (co / "ci" / "bootstrap").chmod(0o755)
+    (co / "native" / "prism-compile" / "target" / "release").mkdir(parents=True)
+    shutil.copy(front, co / "native" / "prism-compile" / "target" / "release" / "prism-compile")
+    shutil.copytree(CRATE / "src", co / "native" / "prism-compile" / "src")
+    for d in ("toolchain", "targets", "prism_runtime", "pyproject.toml", "native/Cargo.toml", "native/Cargo.lock",
+              "native/build.rs", "native/src", "native/prism-compile/Cargo.toml", "native/prism-compile/Cargo.lock",
+              "native/vendor"):
+        (co / d).symlink_to(ROOT / d)
+    write = subprocess.run(["bash", "-c", f'. ci/ready && prism_ready_write "$PWD" {sys.executable}'], cwd=co)
+    assert write.returncode == 0
+
+
+@pytest.mark.parametrize("change", ["touch a fact", "add a file where ci/ready globs"])
+def test_the_front_door_checks_the_set_up_and_hands_back_when_it_changed(front, project, tmp_path, change):
+    """`./prism compile` goes to the front door at once, which checks ci/ready's facts itself: while they
+    hold, no ci/bootstrap; once one differs (a fact's file touched, a file added in a globbed directory),
+    ./prism runs again and its own check runs ci/bootstrap."""
+    co = tmp_path / "checkout"
+    _checkout_with_front_door(front, co)
+    env = {k: v for k, v in os.environ.items() if not k.startswith("PRISM_")}
+    env.update(PRISM_COMPILE_CACHE=str(tmp_path / "cache"), PRISM_NO_DAEMON="1", PRISM_NO_CACHE="0",
+               PRISM_COMPILE_EXPLAIN="1")
+    cmd = [str(co / "prism"), "compile", "cube.glsl", "-o", "out", "--targets", "spirv"]
+    r = subprocess.run(cmd, cwd=project, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0 and "ci/bootstrap ran" not in r.stderr, r.stderr
+    assert explained(r).startswith("direct: miss")  # the front door answered (then Python compiled)
+    if change == "touch a fact":
+        os.utime(co / "ci" / "ready")
+    else:
+        (co / "native" / "prism-compile" / "src" / "new.rs").write_text("// a new module\n")
+    r = subprocess.run(cmd, cwd=project, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 1 and "the set-up changed: ci/bootstrap ran" in r.stderr, r.stderr
+    assert "prism-compile: direct" not in r.stderr  # nothing was served from the unchecked set-up

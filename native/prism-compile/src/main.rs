@@ -12,6 +12,9 @@
 //!    summary and diagnostics straight to the caller;
 //! 3. `python`: otherwise (or on anything unexpected) it execs the Python CLI with the same arguments.
 //!
+//! `./prism compile` execs it first thing (`PRISM_READY_CHECK=1`): it checks the checkout's set-up itself
+//! (`ready`), and hands back to `./prism` (ci/ready, ci/bootstrap) when that does not hold.
+//!
 //! Every path gives the same outputs, output text and exit status as the Python CLI would: the native
 //! paths only answer when they can prove it (`install` checks the toolchain's files are the ones the
 //! Python side recorded).
@@ -19,6 +22,7 @@
 mod direct;
 mod install;
 mod python;
+mod ready;
 mod server;
 
 use std::ffi::OsString;
@@ -33,6 +37,15 @@ pub(crate) fn explain(line: &str) {
 
 fn main() {
     let args: Vec<OsString> = std::env::args_os().skip(1).collect();
+    if std::env::var_os("PRISM_READY_CHECK").is_some_and(|v| v == "1") {
+        // `./prism compile` came here first: the set-up's facts checked here (ready.rs), not by ci/ready
+        std::env::remove_var("PRISM_READY_CHECK");
+        let root = std::path::PathBuf::from(std::env::var_os("PRISM_ROOT").unwrap_or_default());
+        match ready::holds(&root) {
+            Some(python) => std::env::set_var("PRISM_PY", python),
+            None => python::relaunch(&root, &args),
+        }
+    }
     let answered = std::panic::catch_unwind(|| {
         let inst = install::Install::find()?;
         if let Some(code) = direct::answer(&inst, &args) {

@@ -26,3 +26,12 @@ pub fn exec(args: &[OsString]) -> ! {
     eprintln!("prism: error: cannot run {}: {err}", python.to_string_lossy());
     std::process::exit(2)
 }
+
+/// Replace this process with `ROOT/prism compile ARGS...` told the fast check failed
+/// (`PRISM_LAUNCHER_CHECKED=1`: it checks the set-up as ci/ready does and runs ci/bootstrap if needed).
+pub fn relaunch(root: &std::path::Path, args: &[OsString]) -> ! {
+    let launcher = root.join("prism");
+    let err = Command::new(&launcher).arg("compile").args(args).env("PRISM_LAUNCHER_CHECKED", "1").exec();
+    eprintln!("prism: error: cannot run {}: {err}", launcher.display());
+    std::process::exit(2)
+}
