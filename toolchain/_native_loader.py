@@ -8,8 +8,6 @@ stage being compiled. A Rust panic that escapes the core (pyo3's PanicException,
 becomes a `NativeError` naming the library, never a traceback."""
 from __future__ import annotations
 
-from functools import lru_cache
-
 TYPE_CHECKING = False  # (typing only for type checkers: a compile worker imports this first thing)
 if TYPE_CHECKING:
     from typing import Any, Callable
@@ -121,8 +119,14 @@ def warm_glslang(version: int = 450, es: bool = False, vulkan: bool = False, hls
         raw.glsl_check(src, stage)
 
 
-@lru_cache(maxsize=1)
+_tracked: Any = None  # native()'s answer, made once (no functools: a one-shot compile's head start calls
+# native() before the command line module's imports)
+
+
 def native() -> Any:
+    global _tracked
+    if _tracked is not None:
+        return _tracked
     try:
         from . import _native
     except ImportError as exc:  # pragma: no cover - exercised only on a broken install
@@ -130,4 +134,5 @@ def native() -> Any:
 
         raise SetupError(Diagnostic("", 0, 0, "Prism's native core is not built: run `ci/bootstrap` "
                                               "(or `maturin develop --release` in the repository)")) from exc
-    return _Tracked(_native)
+    _tracked = _Tracked(_native)
+    return _tracked
