@@ -26,6 +26,19 @@ def prism(*args: str, cwd: str | Path | None = None, timeout: float = 120, env: 
                           capture_output=True, text=True, timeout=timeout, env=full_env)
 
 
+def probe_compile(probe: str, cwd: Path, *args: str, **env: str):
+    """Run `python -S -c PROBE compile ARGS` (a probe around the CLI's entry, which prints one JSON line
+    last) from `cwd`, PRISM_* variables cleared but `env` (the result cache, if on, under cwd/cache):
+    (the CompletedProcess, that JSON)."""
+    import json
+
+    full = {k: v for k, v in os.environ.items() if not k.startswith("PRISM_")}
+    full.update(PYTHONPATH=str(ROOT), PRISM_COMPILE_CACHE=str(Path(cwd) / "cache"), **env)
+    r = subprocess.run([sys.executable, "-S", "-c", probe, "compile", *args], cwd=cwd, env=full,
+                       capture_output=True, text=True, timeout=120)
+    return r, json.loads(r.stdout.strip().splitlines()[-1])
+
+
 @pytest.fixture
 def write(tmp_path):
     """write(name, text) -> Path: create a file under tmp_path (parents made)."""

@@ -3,11 +3,10 @@ only when no compile server and no result cache can answer, with the same output
 never left behind."""
 from __future__ import annotations
 
-import json
-import os
 import subprocess
-import sys
 from pathlib import Path
+
+from tests.conftest import probe_compile
 
 ROOT = Path(__file__).resolve().parent.parent
 SHADERS = ROOT / "shaders"
@@ -53,11 +52,7 @@ sys.exit(rc)
 
 
 def _run(tmp_path: Path, *args: str, **env: str) -> tuple[subprocess.CompletedProcess, dict]:
-    full = {k: v for k, v in os.environ.items() if not k.startswith("PRISM_")}
-    full.update(PYTHONPATH=str(ROOT), PRISM_COMPILE_CACHE=str(tmp_path / "cache"), **env)
-    r = subprocess.run([sys.executable, "-S", "-c", PROBE, "compile", *args], cwd=tmp_path, env=full,
-                       capture_output=True, text=True, timeout=120)
-    return r, json.loads(r.stdout.strip().splitlines()[-1])
+    return probe_compile(PROBE, tmp_path, *args, **env)
 
 
 def test_the_worker_forks_before_the_options_are_parsed_and_gives_the_same_outputs(tmp_path):

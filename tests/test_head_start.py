@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from tests.conftest import probe_compile
+
 ROOT = Path(__file__).resolve().parent.parent
 SHADERS = ROOT / "shaders"
 
@@ -33,11 +35,7 @@ sys.exit(rc)
 
 
 def _run(tmp_path: Path, *args: str, **env: str) -> tuple[subprocess.CompletedProcess, dict]:
-    full = {k: v for k, v in os.environ.items() if not k.startswith("PRISM_")}
-    full.update(PYTHONPATH=str(ROOT), PRISM_COMPILE_CACHE=str(tmp_path / "cache"), **env)
-    r = subprocess.run([sys.executable, "-S", "-c", PROBE, "compile", *args], cwd=tmp_path, env=full,
-                       capture_output=True, text=True, timeout=120)
-    return r, json.loads(r.stdout.strip().splitlines()[-1])
+    return probe_compile(PROBE, tmp_path, *args, **env)
 
 
 def test_the_parent_makes_the_hub_texts_before_it_forks(tmp_path):

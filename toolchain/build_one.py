@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import os
 import re
-import stat
 
 from .errors import Diagnostic, InternalError, PrismError
 
