@@ -3,10 +3,11 @@
 A one-shot `prism compile` forks this checker beside the compile worker. Its GL/ES and HLSL re-parses
 use glslang's one-shot tables (each parse a table of only the built-in functions its source names:
 native/vendor/glslang-sys/PRISM_PATCHES.md, patch 4), a few ms each, not the ~80 ms of GL 450's (or
-~20 ms of HLSL's) shared table; it makes those dialects' built-in texts (most of a one-shot table's
-cost) on the second core while the worker compiles, then re-parses the outputs it is sent: the
-worker streams each target's as soon as it has emitted them (`stream_to`, `stream`, `stream_end`), so
-the re-parse overlaps the rest of the compile. Results are exactly those of the in-line checks (the emitters' own, which a compile
+~20 ms of HLSL's) shared table. On the second core while the worker compiles (at a lower priority), it
+makes those dialects' built-in texts and, for each stage, the GL/ES one-shot tables of a shader spelling
+every word of the source, which each output spelling no other built-in function then reuses; then it
+re-parses the outputs it is sent: the worker streams each target's as soon as it has emitted them
+(`stream_to`, `stream`, `stream_end`), so the re-parse overlaps the rest of the compile. Results are exactly those of the in-line checks (the emitters' own, which a compile
 without a checker runs: `CompileOptions.defer_glsl_checks` says the caller runs them here instead).
 """
 from __future__ import annotations
