@@ -264,3 +264,24 @@ def test_probe_and_clear(tmp_path):
     assert r["status"] == "ok", r
     img = read_png(out)
     assert img.shape == (20, 48, 4) and (img == [51, 102, 153, 255]).all()
+
+
+def test_the_msl_checks_shared_digest_follows_an_edited_shim(tmp_path, monkeypatch):
+    """The digest every MSL check shares (compiler, shim files) is made once per process, but a shim
+    file edited meanwhile (a long-lived compile server) gives a new one, so no stale verdict is served."""
+    import sys
+
+    from toolchain.back.msl import check, clang
+
+    shim = tmp_path / "shim"
+    shim.mkdir()
+    (shim / "metal_stdlib").write_text("// v1\n")
+    monkeypatch.setattr(clang, "SHIM", shim)
+    monkeypatch.setattr(check, "_checker_keys", {})
+    cxx = sys.executable  # (any file: the compiler enters the digest by its path and stats)
+    first = check._key(cxx, "kernel text")
+    assert check._key(cxx, "kernel text") == first and check._key(cxx, "other text") != first
+    (shim / "metal_stdlib").write_text("// v2\n")
+    st = os.stat(shim / "metal_stdlib")
+    os.utime(shim / "metal_stdlib", ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000))
+    assert check._key(cxx, "kernel text") != first

@@ -30,7 +30,7 @@ def warm_hub(sources: list[str]) -> None:
     compiler (`toolchain.head_start`): the hub dialect's built-in texts (unless this process was forked
     with them made) and, for each hub stage, a one-shot table for a shader spelling every word of the
     first source, which the stages' parses reuse."""
-    global _warming
+    global _warming, _hub_join
     if _warming:
         return
     _warming = True
@@ -42,7 +42,6 @@ def warm_hub(sources: list[str]) -> None:
     install()  # the compiler's dataclasses: their generated methods' code as compiled before
     version = hub_dialect(sources)
     if version is not None:
-        global _hub_join
         _hub_join = warm_beside(version, *hub_words(sources))
 
 

@@ -1,9 +1,9 @@
-"""The head start of a compile process: the hub dialect's glslang built-in texts made on a thread of
-their own (the GIL released inside glslang) while Python imports.
+"""The head start of a compile process: the hub dialect's glslang built-in texts and tables made on a
+thread of their own (the GIL released inside glslang) while Python imports.
 
-glslang's one-shot built-in tables (native/vendor/glslang-sys/PRISM_PATCHES.md, patch 4) leave one
-sizeable cost per dialect, its built-in texts (~8 ms for Vulkan 450). A compile worker makes them
-beside the compiler's imports (`toolchain.build_one.warm_hub`). A one-shot `prism compile` that can only
+glslang's one-shot built-in tables (native/vendor/glslang-sys/PRISM_PATCHES.md, patch 4) still cost
+~15 ms for the hub (the Vulkan 450 texts, then each stage's table: filtering and parsing those texts).
+A compile worker makes them beside the compiler's imports (`toolchain.build_one.warm_hub`). A one-shot `prism compile` that can only
 be one (`one_shot_only`: no compile server, no result cache) does better: `toolchain.cli` calls `start`
 before it imports anything else, so the texts, and the one-shot tables of the hub stages for a shader
 spelling every word of the first source (which the compile's own parses then reuse), are made on the

@@ -167,7 +167,7 @@ def _reparse(n, emitter: str, code: str, stage: str, entry: str) -> str | None:
 
 class Checker:
     """A forked checker process for the GLSL dialects and HLSL of `targets` (Target profiles); it makes
-    their glslang built-in texts ahead. `Checker.of_names`
+    their glslang built-in texts ahead (and, given `sources`, the GL/ES tables for their words). `Checker.of_names`
     forks one that reads the profiles itself (this process need not load them)."""
 
     def __init__(self, targets, *, names=None, by_name: bool = False, ends=None, worker=None, sources=None):

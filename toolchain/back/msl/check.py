@@ -32,15 +32,19 @@ _checker_keys: dict = {}
 
 
 def _checker_key(cxx: str):
-    """The digest of what every check by `cxx` shares (the compiler, the shim's files), made once."""
-    if cxx not in _checker_keys:
+    """The digest of what every check by `cxx` shares (the compiler, the shim's files), made once while
+    they are unchanged (a long-lived compile server sees an edited shim: its stats are in the memo's key)."""
+    shim = build.shim_files()
+    memo = (build.compiler_id(cxx), tuple((str(p), p.stat().st_size, p.stat().st_mtime_ns) for p in shim))
+    if memo not in _checker_keys:
         from ...identity import sha256
 
-        h = sha256(build.compiler_id(cxx) + b"\0check\0")
-        for p in build.shim_files():
+        h = sha256(memo[0] + b"\0check\0")
+        for p in shim:
             h.update(p.read_bytes())
-        _checker_keys[cxx] = h
-    return _checker_keys[cxx]
+        _checker_keys.clear()
+        _checker_keys[memo] = h
+    return _checker_keys[memo]
 
 
 def source_line(stage_source, emitted: str) -> tuple[str, int]:
