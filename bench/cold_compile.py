@@ -6,7 +6,8 @@
   this checkout's native core (so only the Python differs) and set up as its ci/bootstrap would (bytecode;
   the start codes a revision that has `toolchain._prime_start_codes` writes). The worktree is removed at the end.
 - Rows, each old and new in interleaved rounds, medians (a row with a failed run prints `failed (why)`):
-  * cold: `python -S -c ENTRY compile SOURCE --no-cache -q -o OUT`, PRISM_NO_DAEMON=1 — wall time and the
+  * cold: `python -S -P -c ENTRY compile SOURCE --no-cache -q -o OUT`, PRISM_NO_DAEMON=1 (-P: each tree's
+    own `toolchain` from PYTHONPATH, never the working directory's — this checkout's) — wall time and the
     CPU time of the whole process tree (this process is a child subreaper, so processes that outlive the
     compile, e.g. a checker that exits after its answer, are reaped here and counted);
   * warm server: the same command line answered by that tree's compile server (a private XDG_RUNTIME_DIR,
@@ -125,7 +126,7 @@ def base_env(root: Path) -> dict:
 
 def one(root: Path, source: str, out: Path, env: dict, *flags: str) -> Timed:
     """One checked compile by the tree under `root`: wall ms and the CPU ms of its whole process tree."""
-    run = timed_run([sys.executable, "-S", "-c", entry(root), "compile", source, *flags, "-q", "-o", str(out)],
+    run = timed_run([sys.executable, "-S", "-P", "-c", entry(root), "compile", source, *flags, "-q", "-o", str(out)],
                     cwd=ROOT, env=env, expect=[out])
     before = os.times()
     reap()  # (what outlived the compile; its CPU joins this run's)
@@ -134,6 +135,15 @@ def one(root: Path, source: str, out: Path, env: dict, *flags: str) -> Timed:
         extra = (after.children_user - before.children_user + after.children_system - before.children_system) * 1000
         run = Timed(run.wall_ms, run.cpu_ms + extra, "", run.result)
     return run
+
+
+def own_code(root: Path, env: dict) -> None:
+    """Stop unless the command line `one` runs imports the `toolchain` of the tree under `root`."""
+    r = subprocess.run([sys.executable, "-S", "-P", "-c", "import toolchain; print(toolchain.__file__)"],
+                       cwd=ROOT, env=env, capture_output=True, text=True)
+    got = Path(r.stdout.strip() or "?").resolve()
+    if r.returncode != 0 or root.resolve() not in got.parents:
+        raise SystemExit(f"{root}: the compile would run {got}, not this tree's toolchain")
 
 
 def start_server(root: Path, source: str, work: Path, name: str) -> tuple[dict, Path]:
@@ -170,7 +180,8 @@ def timed_rows(trees: dict[str, Path], source: str, repeat: int, work: Path) -> 
     cold = {n: dict(base_env(r), PRISM_NO_DAEMON="1", PRISM_NO_CACHE="1") for n, r in trees.items()}
     cached = {n: dict(base_env(r), PRISM_NO_DAEMON="1", PRISM_COMPILE_CACHE=str(work / f"cache-{n}"))
               for n, r in trees.items()}
-    for n in names:  # the page cache primed, the result caches filled
+    for n in names:  # each tree runs its own code (not the working directory's), the page cache primed
+        own_code(trees[n], cold[n])
         require(one(trees[n], source, work / f"out-{n}", cold[n], "--no-cache"), f"{n}: prism compile")
         require(one(trees[n], source, work / f"hit-{n}", cached[n]), f"{n}: prism compile (cache)")
     servers = {n: start_server(trees[n], source, work, n) for n in names}
@@ -222,7 +233,7 @@ def same_outputs(trees: dict[str, Path], work: Path) -> bool:
     results = {}
     for n, root in trees.items():
         env = dict(base_env(root), PRISM_NO_DAEMON="1", PRISM_NO_CACHE="1")
-        r = subprocess.run([sys.executable, "-S", "-c", BATCH, json.dumps(jobs), str(work / "same" / n)], cwd=ROOT,
+        r = subprocess.run([sys.executable, "-S", "-P", "-c", BATCH, json.dumps(jobs), str(work / "same" / n)], cwd=ROOT,
                            env=env, capture_output=True, text=True, timeout=3600)
         if r.returncode != 0:
             raise SystemExit(f"{n}: the batch of compiles failed:\n{r.stderr[-3000:]}")

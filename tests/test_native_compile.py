@@ -324,7 +324,8 @@ def test_the_launcher_runs_python_when_the_binary_is_missing(project, tmp_path):
     (co / "native" / "prism-compile").mkdir(parents=True)
     for d in ("toolchain", "targets", "prism_runtime", "pyproject.toml", "native/Cargo.toml", "native/Cargo.lock",
               "native/build.rs", "native/src", "native/prism-compile/Cargo.toml", "native/prism-compile/Cargo.lock",
-              "native/prism-compile/src", "native/vendor"):  # what ci/ready's facts name, but the binary
+              "native/prism-compile/src", "native/vendor",
+              "native/patches"):  # what ci/ready's facts name, but the binary
         (co / d).symlink_to(ROOT / d)
     write = subprocess.run(["bash", "-c", f'. ci/ready && prism_ready_write "$PWD" {sys.executable}'], cwd=co)
     assert write.returncode == 0
@@ -352,7 +353,7 @@ def _checkout_with_front_door(front: Path, co: Path) -> None:
     shutil.copytree(CRATE / "src", co / "native" / "prism-compile" / "src")
     for d in ("toolchain", "targets", "prism_runtime", "pyproject.toml", "native/Cargo.toml", "native/Cargo.lock",
               "native/build.rs", "native/src", "native/prism-compile/Cargo.toml", "native/prism-compile/Cargo.lock",
-              "native/vendor"):
+              "native/vendor", "native/patches"):
         (co / d).symlink_to(ROOT / d)
     write = subprocess.run(["bash", "-c", f'. ci/ready && prism_ready_write "$PWD" {sys.executable}'], cwd=co)
     assert write.returncode == 0

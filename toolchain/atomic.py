@@ -16,9 +16,7 @@ if TYPE_CHECKING:
     from pathlib import Path
 
 from .errors import error
-
-MARKER = ".prism-output"
-MARKER_TEXT = b"Written by Prism: this directory is replaced as a whole by the next compile into it.\n"
+from .native_format import MARKER, MARKER_TEXT, OLD_TAG, TMP_TAG  # (shared with native/prism-compile)
 
 
 def current_umask() -> int:
@@ -135,7 +133,7 @@ def atomic_dir_path(target: str | os.PathLike) -> Iterator[str]:
     target = posix_path(target)
     check_replaceable(target)
     parent, name = _split(target)
-    tmp = _mkdtemp_beside(target, f".{name}.tmp-")
+    tmp = _mkdtemp_beside(target, f".{name}{TMP_TAG}")
     try:
         mark(tmp)
         yield tmp
@@ -149,7 +147,7 @@ def atomic_dir_path(target: str | os.PathLike) -> Iterator[str]:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     if os.path.lexists(target):
-        old = os.path.join(parent, f".{name}.old-{os.getpid()}")
+        old = os.path.join(parent, f".{name}{OLD_TAG}{os.getpid()}")
         os.replace(target, old)
     try:
         os.replace(tmp, target)

@@ -13,6 +13,7 @@ import sys
 
 from .site_packages import ensure_site  # noqa: F401 - also `toolchain.cli.ensure_site` for the commands
 
+ONE_SHOT_GC_THRESHOLD = 20_000  # allocations between two young-generation collections (Python's default: 700)
 ORDER = ["compile", "check_wgsl", "validate", "matrix", "precision", "build"]
 
 
@@ -134,8 +135,16 @@ def run() -> None:
     """The `prism` program (./prism, the native front door's fallback, the installed script): `main()`,
     then exit with its status. `prism compile` leaves once its output is flushed (os._exit): the
     interpreter's teardown (every module, the native core's tables) is only a wait for its caller, and
-    a compile has written and closed its files by then. Other commands exit as usual."""
+    a compile has written and closed its files by then. Other commands exit as usual.
+
+    A compile's process (and its worker, forked from it) lives for one compile: the cyclic garbage
+    collector runs only every `ONE_SHOT_GC_THRESHOLD` allocations there (about 30 times less often; 4 %
+    of a cold compile's CPU, bench/cold_compile.py), still often enough to bound a huge shader's memory."""
     argv = sys.argv[1:]
+    if argv[:1] == ["compile"]:
+        import gc
+
+        gc.set_threshold(ONE_SHOT_GC_THRESHOLD)
     rc = main(argv)
     if argv[:1] == ["compile"]:
         import os

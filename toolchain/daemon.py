@@ -55,14 +55,16 @@ import tempfile
 import time
 from pathlib import Path
 
+from .native_format import SERVER  # what the native client reads and sends (native_format.json)
+
 PACKAGE = Path(__file__).resolve().parent
-IDLE_ENV, OFF_ENV = "PRISM_DAEMON_IDLE", "PRISM_NO_DAEMON"
+IDLE_ENV, OFF_ENV = "PRISM_DAEMON_IDLE", SERVER["off_env"]
 REQUEST_SECONDS = float(os.environ.get("PRISM_DAEMON_TIMEOUT", "120"))
 MAX_ACTIVE = 8
 READ_SECONDS = 5.0  # for a client to send its request
 FIRST_BYTE_SECONDS = 1.0  # for a connection's first bytes: one that sends nothing in time is dropped
 MAX_PENDING = 64  # connections accepted and not yet sending (they wait in the server, not in a fork)
-ACCEPTED = b"A"  # the fork's first byte: it took the request (and the client's fds)
+ACCEPTED = SERVER["accepted"].encode()  # the fork's first byte: it took the request (and the client's fds)
 # read once when the server starts: a client whose values differ does not use its address record
 RECORD_ENV = ("PRISM_TARGETS_DIR", "PRISM_LIBRARY_TIMEOUT", "PRISM_WORKER_MEMORY_MB", "PRISM_DAEMON_TIMEOUT")
 _MAX_REQUEST = 4 << 20
@@ -96,7 +98,7 @@ def _dir_is_safe(d: Path) -> bool:
 
 
 def _user_dir() -> Path:
-    return _runtime_root() / f"prism-{os.getuid()}"
+    return _runtime_root() / f"{SERVER['user_dir_prefix']}{os.getuid()}"
 
 
 def socket_path() -> Path:
@@ -232,7 +234,7 @@ def spawn() -> None:
         return
     env = dict(os.environ)
     env["PYTHONPATH"] = str(PACKAGE.parent) + os.pathsep + env.get("PYTHONPATH", "")
-    subprocess.Popen([sys.executable, "-m", "toolchain.daemon"], env=env, start_new_session=True,
+    subprocess.Popen([sys.executable, "-P", "-m", "toolchain.daemon"], env=env, start_new_session=True,
                      stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                      cwd="/")
 
@@ -255,7 +257,7 @@ def record_path() -> Path:
     `./prism` gives them to it ($PRISM_ROOT: the resolved directory holding toolchain/; $PRISM_PY: the
     exact sys.executable — not resolved: a venv's interpreter is a symlink, with other site-packages)."""
     key = hashlib.sha256(f"{PACKAGE.parent}\n{sys.executable}".encode("utf-8", "surrogateescape")).hexdigest()
-    return _user_dir() / f"native-{key[:20]}.json"
+    return _user_dir() / f"{SERVER['record_prefix']}{key[:SERVER['record_key_digits']]}.json"
 
 
 def _write_record(record: Path, sock: Path, stats: list) -> None:
@@ -371,7 +373,7 @@ def _recv_request(conn: socket.socket) -> tuple[object, list[int]]:
 
 
 def _well_formed(request) -> bool:
-    return isinstance(request, dict) and set(request) == {"argv", "cwd", "umask", "env"} and \
+    return isinstance(request, dict) and set(request) == set(SERVER["request_fields"]) and \
         isinstance(request["argv"], list) and all(isinstance(a, str) for a in request["argv"]) and \
         isinstance(request["cwd"], str) and type(request["umask"]) is int and \
         isinstance(request["env"], dict) and all(isinstance(k, str) and isinstance(v, str) and k and "=" not in k

@@ -17,7 +17,7 @@ LAYER = {
     "toolchain.options": "base", "toolchain.option_table": "base", "toolchain._native_loader": "base", "toolchain.pool": "base",
     "toolchain.forked": "base", "toolchain.profile_toml": "base",
     "toolchain.layers": "base", "toolchain.identity": "base", "toolchain.version": "base",
-    "toolchain.site_packages": "base", "toolchain.lifeline": "base",
+    "toolchain.site_packages": "base", "toolchain.lifeline": "base", "toolchain.native_format": "base",
     "toolchain.front": "front",
     "toolchain.hub": "hub",
     "toolchain.back": "back",

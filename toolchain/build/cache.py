@@ -29,14 +29,14 @@ import shutil
 from contextlib import contextmanager
 from pathlib import Path
 
+from ..native_format import PACK_DIR, PACK_MAGIC as _PACK_MAGIC, PACK_SUFFIX
 from .fsutil import TMP_TAG, remove_stale_tmp, safe_relpath, sha256_file, write_file_atomic
 
 FORMAT = "prism-build-cache/1"
 TAG = "CACHEDIR.TAG"
 TAG_TEXT = b"Signature: 8a477f597d28d172789f06886806bc55\n# This file is a cache directory tag created by Prism.\n"
-_PACK_MAGIC = b"PRISMPACK2\n"
 _STAMPS_KEPT = 8
-_OWN_DIRS = ("objects", "deps")
+_OWN_DIRS = (PACK_DIR, "deps")
 OWN = (TAG, *_OWN_DIRS, "state.json", "tools.json", "lock")  # every entry Prism writes into a cache directory
 
 
@@ -160,7 +160,7 @@ class Cache:
 
     # ---- packs ----------------------------------------------------------------------------------
     def _pack_path(self, ck: str) -> Path:
-        return self.root / "objects" / ck[:2] / f"{ck}.pack"
+        return self.root / PACK_DIR / ck[:2] / f"{ck}{PACK_SUFFIX}"
 
     def has(self, ck: str) -> bool:
         return self._pack_path(ck).is_file()
@@ -233,7 +233,7 @@ class Cache:
             write_file_atomic(self.root / "state.json", json.dumps(st, separators=(",", ":")).encode())
 
     def tidy(self) -> None:
-        for sub in ("", "objects", "deps"):
+        for sub in ("", *_OWN_DIRS):
             d = self.root / sub
             remove_stale_tmp(d)
             if sub and d.is_dir():

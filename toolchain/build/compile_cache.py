@@ -40,7 +40,9 @@ if TYPE_CHECKING:
 
     from .cache import Cache
 
-OFF_ENV, DIR_ENV = "PRISM_NO_CACHE", "PRISM_COMPILE_CACHE"
+from ..native_format import CACHE, DIRECT, DIRECT_FORMAT
+
+OFF_ENV, DIR_ENV = CACHE["off_env"], CACHE["dir_env"]
 
 
 def enabled() -> bool:
@@ -55,7 +57,7 @@ def cache_dir() -> Path:
         return Path(env)
     from ..back.msl.clang import cache_root
 
-    return cache_root() / "compile"
+    return cache_root() / CACHE["subdir"]
 
 
 def _msl_checker(options: dict) -> str | None:
@@ -155,40 +157,49 @@ def store(cache: Cache, ik: str, summary: tuple, dependencies: list[str], files:
         pass  # a cache that cannot be written only costs the next compile its hit
 
 
-# ---- direct entries (the native front door's records; mirrored by native/prism-compile/src/direct.rs) ----
-DIRECT_FORMAT = "prism-direct/1"
-# Environment variables that can change a compile or what it prints, besides every PRISM_* variable: the
-# cache's location (HOME, XDG_CACHE_HOME), clang's and the plug-ins' discovery (PATH, PYTHONPATH), colour
-# and terminal (errors.color_wanted and friends), Python's text encoding of what is printed.
-DIRECT_ENV = ("PATH", "HOME", "XDG_CACHE_HOME", "PYTHONPATH", "NO_COLOR", "FORCE_COLOR", "CLICOLOR",
-              "CLICOLOR_FORCE", "TERM", "PYTHONIOENCODING", "PYTHONUTF8", "LANG", "LC_ALL", "LC_CTYPE")
-# PRISM_* variables that are not in the key: where the launcher found Prism and its Python, and the
-# native side's own debugging line.
-DIRECT_ENV_IGNORED = ("PRISM_ROOT", "PRISM_PY", "PRISM_COMPILE_EXPLAIN")
+# ---- direct entries (the native front door's records; their format: toolchain/native_format.json) ----
+# DIRECT["key_env"]: the environment variables that can change a compile or what it prints, besides every
+# PRISM_* one: the cache's location (HOME, XDG_CACHE_HOME), clang's and the plug-ins' discovery (PATH,
+# PYTHONPATH), colour and terminal (errors.color_wanted and friends), Python's text encoding of what is
+# printed. DIRECT["key_env_ignored"]: the PRISM_* ones that are not: where the launcher found Prism and its
+# Python, and the native side's own debugging line.
+_KEY_ENV, _KEY_IGNORED = frozenset(DIRECT["key_env"]), frozenset(DIRECT["key_env_ignored"])
+_KEY_PREFIX = DIRECT["key_env_prefix"].encode()
 
 
 def direct_env_relevant(name: bytes) -> bool:
     """Whether the environment variable `name` is part of a direct entry's key."""
-    if name.startswith(b"PRISM_"):
-        return name.decode("latin-1") not in DIRECT_ENV_IGNORED
-    return name.decode("latin-1") in DIRECT_ENV
+    if name.startswith(_KEY_PREFIX):
+        return name.decode("latin-1") not in _KEY_IGNORED
+    return name.decode("latin-1") in _KEY_ENV
 
 
 def direct_key_material(root: bytes, cwd: bytes, argv: list[bytes], env: dict[bytes, bytes],
                         ttys: tuple[bool, bool]) -> bytes:
-    """THE byte string a direct entry's key hashes (direct.rs `key_material` builds the same; change both):
+    """THE byte string a direct entry's key hashes (direct.rs `key_material` builds the same from the same
+    `key_parts`), each part followed by NUL:
 
-        FORMAT NUL ROOT NUL CWD NUL ARGC NUL (ARG NUL)*  (NAME=VALUE NUL)*  "tty" O E NUL
+        FORMAT ROOT CWD ARGC ARG* NAME=VALUE* "tty"OE
 
     ROOT the real path of the directory holding the `toolchain` package (two checkouts sharing a cache
     never answer each other's compiles), CWD the absolute working directory, ARGC the number of arguments
     after `compile` (decimal), each ARG exactly as given, then each relevant variable
     (`direct_env_relevant`) that is set, sorted by name as bytes, with PYTHONPATH as the user gave it to
-    the launcher (an empty one is unset), and O/E `1` when stdout/stderr is a terminal, else `0`."""
-    parts = [DIRECT_FORMAT.encode(), root, cwd, str(len(argv)).encode(), *argv]
-    parts += [k + b"=" + v for k, v in sorted(env.items()) if direct_env_relevant(k)]
-    parts.append(b"tty" + b"".join(b"1" if t else b"0" for t in ttys))
-    return b"\0".join(parts) + b"\0"
+    the launcher (an empty one is unset) and LC_CTYPE as Python's locale coercion leaves it
+    (`_coerced_lc_ctype`), and O/E `1` when stdout/stderr is a terminal, else `0`."""
+    env = {k: v for k, v in env.items() if direct_env_relevant(k) and not _coerced_lc_ctype(k, env)}
+    parts = {"format": [DIRECT_FORMAT.encode()], "root": [root], "cwd": [cwd], "argc": [str(len(argv)).encode()],
+             "args": argv, "env": [k + b"=" + v for k, v in sorted(env.items())],
+             "ttys": [DIRECT["tty_tag"].encode() + b"".join(b"1" if t else b"0" for t in ttys)]}
+    return b"".join(p + b"\0" for name in DIRECT["key_parts"] for p in parts[name])
+
+
+def _coerced_lc_ctype(name: bytes, env: dict[bytes, bytes]) -> bool:
+    """Whether `name` is an LC_CTYPE that keys as unset: one of the values Python's locale coercion (PEP 538)
+    gives it when started in the C locale (no LC_ALL, LANG unset, C or POSIX), which it sets in its own
+    environment, so the binary never sees it. Set by hand or by coercion, Python runs the same."""
+    return name == b"LC_CTYPE" and env[name].decode("latin-1") in DIRECT["coerced_lc_ctype"] \
+        and not env.get(b"LC_ALL") and env.get(b"LANG", b"").decode("latin-1") in DIRECT["legacy_locales"]
 
 
 def _install_root() -> bytes:
@@ -210,14 +221,18 @@ def direct_key(argv: list[str]) -> str:
     """The key of this process's `prism compile ARGV` (working directory, environment, terminals)."""
     import hashlib
 
+    return hashlib.sha256(direct_material(argv)).hexdigest()
+
+
+def direct_material(argv: list[str]) -> bytes:
+    """`direct_key_material` of this process's `prism compile ARGV`."""
     env = {k: v for k, v in os.environb.items() if direct_env_relevant(k)}
     if b"PYTHONPATH" in env:
         env[b"PYTHONPATH"] = _user_pythonpath(env[b"PYTHONPATH"])
         if not env[b"PYTHONPATH"]:
             del env[b"PYTHONPATH"]
     ttys = (_isatty(sys.stdout), _isatty(sys.stderr))
-    material = direct_key_material(_install_root(), os.getcwdb(), [os.fsencode(a) for a in argv], env, ttys)
-    return hashlib.sha256(material).hexdigest()
+    return direct_key_material(_install_root(), os.getcwdb(), [os.fsencode(a) for a in argv], env, ttys)
 
 
 def _isatty(stream) -> bool:
@@ -230,7 +245,7 @@ def _isatty(stream) -> bool:
 def direct_path(cache_root: str | os.PathLike, dkey: str) -> Path:
     from pathlib import Path
 
-    return Path(cache_root) / "direct" / dkey[:2] / f"{dkey}.json"
+    return Path(cache_root) / DIRECT["dir"] / dkey[:2] / f"{dkey}.json"
 
 
 def _checker_stats(options: dict) -> list[list]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 
 from ._diagnostics import add_diagnostic_options
+from ..native_format import SERVER
 from ..option_table import MSL_VERSIONS  # noqa: F401 - (defined once, in toolchain.option_table)
 
 
@@ -297,7 +298,7 @@ def parse_spec(items: list[str]) -> dict[str, str]:
     return out
 
 
-ANSWER_ENV = "PRISM_COMPILE_SERVER_ANSWER"  # set by the native client: report this server answer, compile nothing
+ANSWER_ENV = SERVER["answer_env"]  # set by the native client: report this server answer, compile nothing
 
 
 def server_failure(answer: dict, sources: list[str]):

@@ -18,10 +18,9 @@ import re
 
 from ..errors import error
 from .model import ProgramSource, SourceUnit, StageSource, empty_options
-from .reading import STDIN, clip, read_utf8
+from .reading import STDIN, clip, is_hlsl_path, read_utf8
 from .wgsl import programs as group_programs
 
-HLSL_EXTENSIONS = (".hlsl", ".hlsli", ".fx")
 PROFILE_STAGES = {"vs": "vertex", "ps": "fragment", "cs": "compute", "gs": "geometry"}
 _ATTR_STAGES = {"vertex": "vertex", "pixel": "fragment", "fragment": "fragment", "compute": "compute",
                 "geometry": "geometry"}
@@ -45,10 +44,6 @@ _KEYWORDS = {"if", "for", "while", "switch", "return", "else", "do"}
 
 def _blank(m: re.Match) -> str:
     return "".join(c if c == "\n" else " " for c in m.group(0))
-
-
-def is_hlsl_path(path: str) -> bool:
-    return os.path.splitext(str(path))[1].lower() in HLSL_EXTENSIONS
 
 
 def profile_stage(profile: str) -> str:

@@ -16,11 +16,10 @@ import re
 
 from ..errors import error
 from .annotated import load_annotated
-from .reading import STDIN, clip, read_utf8
+from .reading import STDIN, clip, is_hlsl_path, read_utf8
 from .model import PipelineLine, ProgramSource, SourceUnit, StageSource
 from .spirv_input import is_spirv_path, load_spirv
 from .stagefiles import STAGE_EXTENSIONS, load_stage_file, load_stage_files
-from .wgsl import load_wgsl
 
 __all__ = [
     "load_source", "load_annotated", "load_glstyle", "load_stage_files", "load_stage_file", "load_wgsl",
@@ -30,10 +29,14 @@ _ANNOTATION = re.compile(r"^[ \t]*(?:#[ \t]*pragma[ \t]+(?:sokol|prism)[ \t]+)?@
 
 
 def __getattr__(name: str):
-    if name == "load_glstyle":  # the GL-style reader loads when a GL-style source needs it
+    if name == "load_glstyle":  # the GL-style and WGSL readers load when a source needs them
         from .glstyle import load_glstyle
 
         return load_glstyle
+    if name == "load_wgsl":
+        from .wgsl import load_wgsl
+
+        return load_wgsl
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
@@ -53,9 +56,9 @@ def load_source(path, *, include_dirs=(), defines={},  # noqa: B006 - never muta
     suffix. `<stdin>` (see `reading.provide`) is that, or annotated GLSL. `.spv` files are SPIR-V modules
     (`front.spirv_input`, validated for Vulkan `vulkan_version`)."""
     paths = [path] if isinstance(path, (str, os.PathLike)) else list(path)
-    from .hlsl import is_hlsl_path, load_hlsl  # `.hlsl`, `-x hlsl`: glslang's HLSL front end (front.hlsl)
-
     if language == "hlsl" or any(is_hlsl_path(p) for p in paths):
+        from .hlsl import load_hlsl  # `.hlsl`, `-x hlsl`: glslang's HLSL front end (front.hlsl)
+
         return load_hlsl(paths, entries, profile, stage, x_hlsl=language == "hlsl")
     if entries or profile:
         raise error("<command line>", 0, 0, f"{'-E' if entries else '-T'} names an HLSL entry point or profile "
@@ -91,6 +94,8 @@ def load_source(path, *, include_dirs=(), defines={},  # noqa: B006 - never muta
         return load_annotated(p, include_dirs=include_dirs, defines=defines,
                               allow_include_outside=allow_include_outside)
     if ext == ".wgsl":
+        from .wgsl import load_wgsl
+
         return load_wgsl(p)
     from .glstyle import GL_ONLY_EXTENSIONS, is_gl_style, load_glstyle  # (its scanner: not for annotated GLSL)
 

@@ -10,9 +10,15 @@ import os
 import stat
 
 from ..errors import MEMORY_SOURCES, error
+from ..native_format import MAX_SOURCE_BYTES  # one source or include file (32 MiB; shader sources are kilobytes)
 
-MAX_SOURCE_BYTES = 32 << 20  # one source or include file (shader sources are kilobytes)
 STDIN = "<stdin>"  # the name of the source `prism compile -` reads from standard input
+HLSL_EXTENSIONS = (".hlsl", ".hlsli", ".fx")  # HLSL sources (front.hlsl)
+
+
+def is_hlsl_path(path) -> bool:
+    """Whether `path` names an HLSL source (by its suffix)."""
+    return os.path.splitext(str(path))[1].lower() in HLSL_EXTENSIONS
 
 
 def provide(name: str, text: str) -> None:

@@ -134,7 +134,8 @@ class RendererProcess:
 
         env = dict(self.env, **{SPAWNED_ENV: repr(time.monotonic()), PARENT_ENV: str(os.getpid())})
         try:
-            self.proc = subprocess.Popen([sys.executable, "-m", "toolchain.render.worker", self.name],
+            # -P: not the working directory's `toolchain/` (say, another checkout's), this process's
+            self.proc = subprocess.Popen([sys.executable, "-P", "-m", "toolchain.render.worker", self.name],
                                          stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                          env=env, start_new_session=True)
         except OSError as ex:

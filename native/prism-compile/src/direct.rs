@@ -5,8 +5,8 @@
 //! files, `[path, sha256]` of every file the compile read, the content key of the pack holding its
 //! outputs, the output directory, the depfile and its text, and exactly what the CLI printed. DKEY is the
 //! sha256 of `key_material` (the install root, the command line, working directory, relevant environment
-//! and terminals;
-//! defined in `compile_cache.direct_key_material`, mirrored here byte for byte).
+//! and terminals; `compile_cache.direct_key_material`: the parts, the variables and the tags come from the
+//! one definition both sides read, `toolchain/native_format.json`, through `crate::format`).
 //!
 //! This side answers only when every check holds: the toolchain's stats match, every dependency still
 //! has its recorded sha256, the pack passes its checksum, and the output directory may be replaced
@@ -27,25 +27,6 @@ use std::os::unix::ffi::OsStrExt;
 use std::os::unix::fs::OpenOptionsExt;
 use std::path::{Path, PathBuf};
 
-/// `compile_cache.DIRECT_FORMAT`: the key material's tag and the entries' `format`.
-const FORMAT: &str = "prism-direct/1";
-/// `compile_cache.DIRECT_ENV`: the variables besides PRISM_* that are part of the key.
-const ENV: [&str; 14] = [
-    "PATH", "HOME", "XDG_CACHE_HOME", "PYTHONPATH", "NO_COLOR", "FORCE_COLOR", "CLICOLOR",
-    "CLICOLOR_FORCE", "TERM", "PYTHONIOENCODING", "PYTHONUTF8", "LANG", "LC_ALL", "LC_CTYPE",
-];
-/// `compile_cache.DIRECT_ENV_IGNORED`: PRISM_* variables that are not.
-const ENV_IGNORED: [&str; 3] = ["PRISM_ROOT", "PRISM_PY", "PRISM_COMPILE_EXPLAIN"];
-/// `build/cache.py` `_PACK_MAGIC`.
-const PACK_MAGIC: &[u8] = b"PRISMPACK2\n";
-/// `toolchain.atomic.MARKER` / `MARKER_TEXT`.
-const MARKER: &str = ".prism-output";
-const MARKER_TEXT: &[u8] = b"Written by Prism: this directory is replaced as a whole by the next compile into it.\n";
-/// `toolchain.front.reading.MAX_SOURCE_BYTES`: `fsutil.sha256_file` hashes nothing larger.
-const MAX_SOURCE_BYTES: u64 = 32 << 20;
-/// Entries are small (stats of a few hundred files); anything larger is not one the Python side wrote.
-const MAX_ENTRY_BYTES: u64 = 16 << 20;
-
 type Miss = String;
 
 /// The exit status when this compile was answered from the cache, else None (nothing replaced).
@@ -60,7 +41,8 @@ pub fn answer(inst: &crate::install::Install, args: &[OsString]) -> Option<i32> 
 }
 
 fn try_answer(inst: &crate::install::Install, args: &[OsString]) -> Result<i32, Miss> {
-    if let Some(why) = crate::install::switched_off("PRISM_NO_CACHE", "--no-cache", args) {
+    let f = crate::format::get();
+    if let Some(why) = crate::install::switched_off(&f.cache_off_env, &f.cache_off_flag, args) {
         return Err(why.into());
     }
     let cache = cache_dir().ok_or("no cache directory (HOME is unset)")?;
@@ -69,7 +51,10 @@ fn try_answer(inst: &crate::install::Install, args: &[OsString]) -> Result<i32, 
     let (root, dir) = (root.as_os_str().as_bytes(), cwd.as_os_str().as_bytes());
     let material = key_material(root, dir, args, &key_env(), (isatty(1), isatty(2)));
     let dkey = hex(&Sha256::digest(&material));
-    let path = cache.join("direct").join(&dkey[..2]).join(format!("{dkey}.json"));
+    if crate::explaining() {
+        crate::explain(&format!("key {dkey} of material {}", hex(&material)));
+    }
+    let path = cache.join(&f.direct_dir).join(&dkey[..2]).join(format!("{dkey}.json"));
     let entry = read_entry(&path).map_err(|why| format!("{why}; key {dkey}"))?;
     if !crate::install::stats_match(&entry.stats) {
         return Err(format!("the toolchain's files changed since the entry was written; key {dkey}"));
@@ -79,7 +64,7 @@ fn try_answer(inst: &crate::install::Install, args: &[OsString]) -> Result<i32, 
             return Err(format!("{dep} changed; key {dkey}"));
         }
     }
-    let pack_path = cache.join("objects").join(&entry.pack[..2]).join(format!("{}.pack", entry.pack));
+    let pack_path = cache.join(&f.pack_dir).join(&entry.pack[..2]).join(format!("{}{}", entry.pack, f.pack_suffix));
     let data = fs::read(&pack_path).map_err(|e| format!("pack {}: {e}; key {dkey}", pack_path.display()))?;
     let files = parse_pack(&data).ok_or_else(|| format!("pack {} is damaged; key {dkey}", pack_path.display()))?;
     let out = pathlib(&entry.out).ok_or_else(|| format!("output path '{}' needs Python's reading", entry.out))?;
@@ -100,47 +85,65 @@ fn try_answer(inst: &crate::install::Install, args: &[OsString]) -> Result<i32, 
 /// `compile_cache.cache_dir()`: `$PRISM_COMPILE_CACHE`, else `back/msl/clang.cache_root()` + `compile`
 /// (`$PRISM_CACHE_DIR`, else `${XDG_CACHE_HOME:-$HOME/.cache}/prism`); an empty variable is unset.
 fn cache_dir() -> Option<PathBuf> {
+    let f = crate::format::get();
     let var = |name: &str| std::env::var_os(name).filter(|v| !v.is_empty()).map(PathBuf::from);
-    if let Some(dir) = var("PRISM_COMPILE_CACHE") {
+    if let Some(dir) = var(&f.cache_dir_env) {
         return Some(dir);
     }
-    let root = match (var("PRISM_CACHE_DIR"), var("XDG_CACHE_HOME")) {
+    let root = match (var(&f.cache_root_env), var("XDG_CACHE_HOME")) {
         (Some(root), _) => root,
         (None, Some(xdg)) => xdg.join("prism"),
         (None, None) => var("HOME")?.join(".cache").join("prism"),
     };
-    Some(root.join("compile"))
+    Some(root.join(&f.cache_subdir))
 }
 
 /// Whether an environment variable is part of the key (`compile_cache.direct_env_relevant`).
 fn relevant(name: &[u8]) -> bool {
-    if name.starts_with(b"PRISM_") {
-        return !ENV_IGNORED.iter().any(|n| n.as_bytes() == name);
+    let f = crate::format::get();
+    if name.starts_with(f.key_env_prefix.as_bytes()) {
+        return !f.key_env_ignored.iter().any(|n| n.as_bytes() == name);
     }
-    ENV.iter().any(|n| n.as_bytes() == name)
+    f.key_env.iter().any(|n| n.as_bytes() == name)
 }
 
-/// The relevant variables that are set, sorted by name (an empty PYTHONPATH counts as unset).
+/// The relevant variables that are set, sorted by name (an empty PYTHONPATH counts as unset, and so does
+/// an LC_CTYPE Python's locale coercion would have set: `compile_cache._coerced_lc_ctype`).
 fn key_env() -> Vec<(Vec<u8>, Vec<u8>)> {
+    let f = crate::format::get();
+    let var = |name: &str| std::env::var_os(name).unwrap_or_default();
+    let legacy = var("LC_ALL").is_empty() && f.legacy_locales.iter().any(|l| var("LANG") == l.as_str());
+    let coerced = |k: &[u8], v: &[u8]| k == b"LC_CTYPE" && legacy && f.coerced_lc_ctype.iter().any(|c| c.as_bytes() == v);
     let mut env: Vec<(Vec<u8>, Vec<u8>)> = std::env::vars_os()
         .map(|(k, v)| (k.as_bytes().to_vec(), v.as_bytes().to_vec()))
-        .filter(|(k, v)| relevant(k) && !(k == b"PYTHONPATH" && v.is_empty()))
+        .filter(|(k, v)| relevant(k) && !(k == b"PYTHONPATH" && v.is_empty()) && !coerced(k, v))
         .collect();
     env.sort();
     env
 }
 
-/// `compile_cache.direct_key_material`, byte for byte:
-/// `FORMAT NUL ROOT NUL CWD NUL ARGC NUL (ARG NUL)* (NAME=VALUE NUL)* "tty" O E NUL` (ROOT: the install
-/// root's real path).
+/// `compile_cache.direct_key_material`: the definition's `key_parts` in its order, each followed by NUL:
+/// `FORMAT ROOT CWD ARGC ARG* NAME=VALUE* "tty"OE` (ROOT: the install root's real path).
 fn key_material(root: &[u8], cwd: &[u8], args: &[OsString], env: &[(Vec<u8>, Vec<u8>)], ttys: (bool, bool)) -> Vec<u8> {
-    let mut parts: Vec<Vec<u8>> =
-        vec![FORMAT.as_bytes().to_vec(), root.to_vec(), cwd.to_vec(), args.len().to_string().into_bytes()];
-    parts.extend(args.iter().map(|a| a.as_bytes().to_vec()));
-    parts.extend(env.iter().map(|(k, v)| [k.as_slice(), b"=", v.as_slice()].concat()));
-    parts.push([b"tty".as_slice(), if ttys.0 { b"1" } else { b"0" }, if ttys.1 { b"1" } else { b"0" }].concat());
-    let mut out = parts.join(&0u8);
-    out.push(0);
+    let f = crate::format::get();
+    let bit = |t: bool| if t { b"1" } else { b"0" };
+    let mut out = Vec::new();
+    for part in &f.key_parts {
+        let items: Vec<Vec<u8>> = match part.as_str() {
+            "format" => vec![f.direct.as_bytes().to_vec()],
+            "root" => vec![root.to_vec()],
+            "cwd" => vec![cwd.to_vec()],
+            "argc" => vec![args.len().to_string().into_bytes()],
+            "args" => args.iter().map(|a| a.as_bytes().to_vec()).collect(),
+            "env" => env.iter().map(|(k, v)| [k.as_slice(), b"=", v.as_slice()].concat()).collect(),
+            "ttys" => vec![[f.tty_tag.as_bytes(), bit(ttys.0), bit(ttys.1)].concat()],
+            other => panic!("native_format.json: unknown key part {other}"),
+        };
+        for item in items {
+            out.extend_from_slice(&item);
+            out.push(0);
+        }
+    }
     out
 }
 
@@ -167,13 +170,17 @@ struct Entry {
 fn read_entry(path: &Path) -> Result<Entry, Miss> {
     let file = fs::File::open(path).map_err(|_| "no entry".to_string())?;
     let mut data = Vec::new();
-    file.take(MAX_ENTRY_BYTES + 1).read_to_end(&mut data).map_err(|e| format!("entry unreadable: {e}"))?;
+    file.take(crate::format::get().max_entry_bytes + 1).read_to_end(&mut data).map_err(|e| format!("entry unreadable: {e}"))?;
     let value: Value = serde_json::from_slice(&data).map_err(|_| "entry is not JSON".to_string())?;
     entry_from(value.as_object().ok_or("entry is not an object")?).ok_or_else(|| "entry has the wrong shape".into())
 }
 
 fn entry_from(obj: &Map<String, Value>) -> Option<Entry> {
-    if obj.get("format")?.as_str()? != FORMAT {
+    let f = crate::format::get();
+    if obj.len() != f.entry_fields.len() || !f.entry_fields.iter().all(|k| obj.contains_key(k)) {
+        return None;
+    }
+    if obj.get("format")?.as_str()? != f.direct {
         return None;
     }
     let text = |k: &str| obj.get(k).and_then(Value::as_str).map(str::to_string);
@@ -200,13 +207,14 @@ fn entry_from(obj: &Map<String, Value>) -> Option<Entry> {
 
 /// `build/fsutil.sha256_file`: the sha256 of a regular file (None for anything else or one too large).
 fn sha256_file(path: &Path) -> Option<String> {
+    let max = crate::format::get().max_source_bytes;
     let file = fs::OpenOptions::new().read(true).custom_flags(libc::O_NONBLOCK | libc::O_CLOEXEC).open(path).ok()?;
     let md = file.metadata().ok()?;
-    if !md.file_type().is_file() || md.len() > MAX_SOURCE_BYTES {
+    if !md.file_type().is_file() || md.len() > max {
         return None;
     }
     let mut data = Vec::new();
-    file.take(MAX_SOURCE_BYTES + 1).read_to_end(&mut data).ok()?;
+    file.take(max + 1).read_to_end(&mut data).ok()?;
     Some(hex(&Sha256::digest(&data)))
 }
 
@@ -218,7 +226,7 @@ fn safe_relpath(rel: &str) -> bool {
 
 /// `Cache.get`: [(relative path, bytes)] of a pack, or None when it is damaged in any way.
 fn parse_pack(data: &[u8]) -> Option<Vec<(String, &[u8])>> {
-    let rest = data.strip_prefix(PACK_MAGIC)?;
+    let rest = data.strip_prefix(crate::format::get().pack_magic.as_slice())?;
     let nl = rest.iter().position(|&b| b == b'\n')?;
     let header: Value = serde_json::from_slice(&rest[..nl]).ok()?;
     let body = &rest[nl + 1..];
@@ -286,7 +294,7 @@ fn check_replaceable(target: &Path) -> Result<(), Miss> {
     if !md.file_type().is_dir() {
         return Err(format!("output {} exists and is not a directory", target.display()));
     }
-    if fs::symlink_metadata(target.join(MARKER)).is_ok_and(|m| m.file_type().is_file()) {
+    if fs::symlink_metadata(target.join(&crate::format::get().marker)).is_ok_and(|m| m.file_type().is_file()) {
         return Ok(());
     }
     let empty = fs::read_dir(target).map_err(|e| format!("output {}: {e}", target.display()))?.next().is_none();
@@ -321,23 +329,25 @@ fn parent_of(target: &Path) -> PathBuf {
     }
 }
 
-/// A fresh name beside `target`: `.NAME.TAG-PID-N` (created by the caller with create_new / create_dir).
-fn sibling(parent: &Path, name: &OsStr, tag: &str, n: u32) -> PathBuf {
+/// A fresh name beside `target`: `.NAME` + the definition's `tmp_tag` + `PID-N` (created by the caller
+/// with create_new / create_dir).
+fn sibling(parent: &Path, name: &OsStr, n: u32) -> PathBuf {
     let mut s = OsString::from(".");
     s.push(name);
-    s.push(format!(".{tag}-{}-{n}", std::process::id()));
+    s.push(format!("{}{}-{n}", crate::format::get().tmp_tag, std::process::id()));
     parent.join(s)
 }
 
 /// `build_one.write_files` + `atomic.atomic_dir`: the marker and the files in a temporary sibling
 /// (modes from the umask), checked again, then swapped into place (the old tree removed afterwards).
 fn write_tree(target: &Path, files: &[(String, &[u8])]) -> Result<(), Miss> {
+    let f = crate::format::get();
     let name = target.file_name().ok_or("output has no name")?;
     let parent = parent_of(target);
     fs::create_dir_all(&parent).map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
     let mut tmp = None;
     for n in 0..100 {
-        let candidate = sibling(&parent, name, "tmp", n);
+        let candidate = sibling(&parent, name, n);
         match fs::create_dir(&candidate) {
             Ok(()) => {
                 tmp = Some(candidate);
@@ -349,7 +359,7 @@ fn write_tree(target: &Path, files: &[(String, &[u8])]) -> Result<(), Miss> {
     }
     let tmp = tmp.ok_or("no free temporary name")?;
     let filled = (|| -> std::io::Result<()> {
-        fs::write(tmp.join(MARKER), MARKER_TEXT)?;
+        fs::write(tmp.join(&f.marker), &f.marker_text)?;
         for (rel, data) in files {
             let path = tmp.join(rel);
             if let Some(dir) = path.parent() {
@@ -368,9 +378,9 @@ fn write_tree(target: &Path, files: &[(String, &[u8])]) -> Result<(), Miss> {
         return Err(why);
     }
     let old = if fs::symlink_metadata(target).is_ok() {
-        let mut old = OsString::from(".");  // `.NAME.old-PID`, as atomic_dir names it
+        let mut old = OsString::from(".");  // `.NAME` + `old_tag` + `PID`, as atomic_dir names it
         old.push(name);
-        old.push(format!(".old-{}", std::process::id()));
+        old.push(format!("{}{}", f.old_tag, std::process::id()));
         let old = parent.join(old);
         if let Err(e) = fs::rename(target, &old) {
             let _ = fs::remove_dir_all(&tmp);
@@ -399,7 +409,7 @@ fn write_file_atomic(path: &Path, data: &[u8]) -> std::io::Result<()> {
     let parent = parent_of(path);
     fs::create_dir_all(&parent)?;
     for n in 0..100 {
-        let tmp = sibling(&parent, name, "tmp", n);
+        let tmp = sibling(&parent, name, n);
         let mut file = match fs::OpenOptions::new().write(true).create_new(true).mode(0o666).open(&tmp) {
             Ok(f) => f,
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
@@ -422,7 +432,8 @@ mod tests {
     fn key_material_layout() {
         let args = [OsString::from("a.glsl"), OsString::from("-q")];
         let env = vec![(b"PATH".to_vec(), b"/bin".to_vec())];
-        let want = b"prism-direct/1\0/r\0/w\x002\0a.glsl\0-q\0PATH=/bin\0tty01\0".to_vec();
+        let format = &crate::format::get().direct;
+        let want = [format.as_bytes(), b"\0/r\0/w\x002\0a.glsl\0-q\0PATH=/bin\0tty01\0"].concat();
         assert_eq!(key_material(b"/r", b"/w", &args, &env, (false, true)), want);
     }
 

@@ -36,7 +36,7 @@ impl Install {
 /// One recorded file: `[path, size, mtime_ns, ctime_ns, inode]`.
 fn stat_matches(entry: &Value) -> Option<bool> {
     let e = entry.as_array()?;
-    if e.len() != 5 {
+    if e.len() != crate::format::get().stat_fields {
         return None;
     }
     let path = e[0].as_str()?;

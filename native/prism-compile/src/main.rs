@@ -15,11 +15,15 @@
 //! `./prism compile` execs it first thing (`PRISM_READY_CHECK=1`): it checks the checkout's set-up itself
 //! (`ready`), and hands back to `./prism` (ci/ready, ci/bootstrap) when that does not hold.
 //!
+//! The formats this shares with the Python side (the cache's entries and packs, the output tree, the server
+//! handshake) come from their one definition, `toolchain/native_format.json` (`format`).
+//!
 //! Every path gives the same outputs, output text and exit status as the Python CLI would: the native
 //! paths only answer when they can prove it (`install` checks the toolchain's files are the ones the
 //! Python side recorded).
 
 mod direct;
+mod format;
 mod install;
 mod python;
 mod ready;
@@ -30,9 +34,13 @@ use std::ffi::OsString;
 /// `PRISM_COMPILE_EXPLAIN=1`: one line on stderr saying which path answered, or why a native one missed
 /// (a debugging aid; the variable is not part of any key).
 pub(crate) fn explain(line: &str) {
-    if std::env::var_os("PRISM_COMPILE_EXPLAIN").is_some_and(|v| v == "1") {
+    if explaining() {
         eprintln!("prism-compile: {line}");
     }
+}
+
+pub(crate) fn explaining() -> bool {
+    std::env::var_os("PRISM_COMPILE_EXPLAIN").is_some_and(|v| v == "1")
 }
 
 fn main() {

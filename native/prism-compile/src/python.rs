@@ -6,14 +6,15 @@ use std::process::Command;
 
 const MAIN: &str = "from toolchain.cli import run; run()";
 
-/// Replace this process with `PRISM_PY -S -c MAIN compile ARGS...` (PYTHONPATH led by the install root).
+/// Replace this process with `PRISM_PY -S -P -c MAIN compile ARGS...` (PYTHONPATH led by the install root;
+/// -P: the working directory is not on sys.path, so a `toolchain/` there is never the one run).
 pub fn exec(args: &[OsString]) -> ! {
     let (python, root) = match crate::install::Install::find() {
         Some(i) => (i.python, Some(i.root)),
         None => (std::env::var_os("PRISM_PY").unwrap_or_else(|| OsString::from("python3")), None),
     };
     let mut cmd = Command::new(&python);
-    cmd.arg("-S").arg("-c").arg(MAIN).arg("compile").args(args);
+    cmd.arg("-S").arg("-P").arg("-c").arg(MAIN).arg("compile").args(args);
     if let Some(root) = root {
         let mut path = root.into_os_string();
         if let Some(old) = std::env::var_os("PYTHONPATH").filter(|p| !p.is_empty()) {

@@ -26,10 +26,6 @@ use std::os::unix::net::UnixStream;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-/// `daemon.ACCEPTED`: the fork's first byte once it holds this process's fds.
-const ACCEPTED: u8 = b'A';
-/// `commands.compile.ANSWER_ENV`: the answer the Python CLI reports (compiling nothing).
-const ANSWER_ENV: &str = "PRISM_COMPILE_SERVER_ANSWER";
 /// How much longer than the server's time budget per request (from its record) the client waits.
 const MARGIN_SECONDS: f64 = 10.0;
 const MAX_RECORD: u64 = 16 << 20;
@@ -55,7 +51,8 @@ pub fn answer(inst: &crate::install::Install, args: &[OsString]) -> Option<i32> 
     let sent = send_with_fds(&sock, &request).and_then(|_| sock.shutdown(std::net::Shutdown::Write));
     let timeout = sock.set_read_timeout(Some(Duration::from_secs_f64(budget + MARGIN_SECONDS)));
     let mut first = [0u8; 1];
-    let taken = sent.is_ok() && timeout.is_ok() && matches!(sock.read(&mut first), Ok(1) if first[0] == ACCEPTED);
+    let accepted = crate::format::get().accepted; // `daemon.ACCEPTED`
+    let taken = sent.is_ok() && timeout.is_ok() && matches!(sock.read(&mut first), Ok(1) if first[0] == accepted);
     if !taken {
         crate::explain("server: did not take the request"); // nothing was done with our fds
         return None;
@@ -66,7 +63,7 @@ pub fn answer(inst: &crate::install::Install, args: &[OsString]) -> Option<i32> 
     if let Some(code) = exit_code(&line) {
         return Some(code);
     }
-    std::env::set_var(ANSWER_ENV, OsStr::from_bytes(&line));
+    std::env::set_var(&crate::format::get().answer_env, OsStr::from_bytes(&line)); // reported, compiling nothing
     crate::python::exec(args)
 }
 
@@ -91,7 +88,8 @@ fn answer_line(sock: &mut UnixStream) -> std::io::Result<Vec<u8>> {
 
 /// The server path is off with `PRISM_NO_DAEMON` (anything but unset, "" or "0") or `--no-daemon`.
 fn enabled(args: &[OsString]) -> bool {
-    crate::install::switched_off("PRISM_NO_DAEMON", "--no-daemon", args).is_none()
+    let f = crate::format::get();
+    crate::install::switched_off(&f.server_off_env, &f.server_off_flag, args).is_none()
 }
 
 /// `daemon._runtime_root`: `$XDG_RUNTIME_DIR`, else Python's `tempfile.gettempdir()`.
@@ -134,7 +132,9 @@ fn record_path(inst: &crate::install::Install) -> Option<PathBuf> {
     h.update(b"\n");
     h.update(inst.python.as_bytes());
     let key = crate::install::hex(&h.finalize());
-    Some(runtime_root()?.join(format!("prism-{}", uid())).join(format!("native-{}.json", &key[..20])))
+    let f = crate::format::get();
+    let name = format!("{}{}.json", f.record_prefix, key.get(..f.record_key_digits)?);
+    Some(runtime_root()?.join(format!("{}{}", f.user_dir_prefix, uid())).join(name))
 }
 
 /// Why a record is not used (the `PRISM_COMPILE_EXPLAIN` line).
@@ -210,7 +210,13 @@ fn request_bytes(args: &[OsString]) -> Option<Vec<u8>> {
         libc::umask(m);
         m
     };
-    serde_json::to_vec(&json!({"argv": argv, "cwd": cwd, "umask": umask, "env": env})).ok()
+    let mut known = json!({"argv": argv, "cwd": cwd, "umask": umask, "env": env});
+    let mut request = Map::new();
+    for field in &crate::format::get().request_fields {
+        // the definition's fields (a field this binary does not know: the Python CLI asks the server)
+        request.insert(field.clone(), known.get_mut(field)?.take());
+    }
+    serde_json::to_vec(&Value::Object(request)).ok()
 }
 
 /// Write `data` with this process's fds 0, 1 and 2 attached to its first bytes.

@@ -5,10 +5,12 @@ of the stand-in (a name of Metal's library it lacks) keeps the output with a loc
 warning ("MSL checked except: Prism's Metal stand-in lacks `texture3d`").
 
 Runs when clang is installed (`clang.clang()`), off with `--no-msl-check`. The stages are checked in
-parallel processes, and a passing result is remembered by content (text, shim, compiler) under the
-cache directory, so an unchanged output costs nothing the next time. A rejected stage is an error at
-the source line the emitted line most likely came from (the line of the stage's source sharing the
-most identifiers with it; else the stage's first line), naming the emitted file, line and column.
+parallel processes, against the stand-in as a precompiled header (`pch`: a pass there is a pass; any
+other outcome is decided by the plain headers), and a passing result is remembered by content (text,
+shim, compiler) under the cache directory, so an unchanged output costs nothing the next time. A
+rejected stage is an error at the source line the emitted line most likely came from (the line of the
+stage's source sharing the most identifiers with it; else the stage's first line), naming the emitted
+file, line and column.
 """
 from __future__ import annotations
 
@@ -75,14 +77,14 @@ def check_bundle(bundle, programs: list[str] | None = None, targets: list[str] |
     cxx = build.clang()
     if cxx is None:
         return
-    from . import source, verdict
+    from . import source
     from ..checks import bundle_targets_with_check
 
     checked = set(bundle_targets_with_check(bundle, "msl") if targets is None else targets)
     items = [(prog, stage, out) for prog, pb in bundle.programs.items() if programs is None or prog in programs
              for t, stages in pb.outputs.items() if t in checked for stage, out in stages.items()]
     done = build.cache_root() / "msl-check"
-    procs, judged = [], []
+    todo, judged = [], []
     for prog, stage, out in items:
         prepared = source.prepare(out.code)
         key = _key(cxx, prepared.text)
@@ -92,22 +94,18 @@ def check_bundle(bundle, programs: list[str] | None = None, targets: list[str] |
             remembered = None
         if remembered is not None:
             if remembered:
+                from . import verdict  # (what clang said is read only where there is something to judge)
+
                 v = json.loads(remembered)
                 judged.append((prog, stage, out, prepared, verdict.Verdict(
                     gaps=v["gaps"], first=verdict.Diag("<stdin>", v["line"], v["col"], v["message"]))))
             continue
-        import subprocess
-
-        p = subprocess.Popen([cxx, *build.flags(cxx), "-fsyntax-only", "-ferror-limit=50", "-I", str(build.SHIM), "-"],
-                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        p.stdin.write(prepared.text)
-        p.stdin.close()
-        procs.append((prog, stage, out, prepared, key, p))
+        todo.append((prog, stage, out, prepared, key))
     first = None
-    for prog, stage, out, prepared, key, p in procs:
-        stderr = p.stderr.read()
-        p.wait()
-        v = verdict.judge(stderr, p.returncode)
+    if todo:
+        from . import verdict
+    for (prog, stage, out, prepared, key), (returncode, stderr) in zip(todo, _run(cxx, [t[3].text for t in todo])):
+        v = verdict.judge(stderr, returncode)
         if v.error is None:
             done.mkdir(parents=True, exist_ok=True)
             (done / key).write_text("" if v.ok else json.dumps(
@@ -129,6 +127,43 @@ def check_bundle(bundle, programs: list[str] | None = None, targets: list[str] |
     if first is not None:
         raise first
     _warn(bundle, judged)
+
+
+def _run(cxx: str, texts: list[str]) -> list[tuple[int, str]]:
+    """clang's (exit status, stderr) for each prepared stage, all in parallel: with the stand-in's PCH where
+    one is usable (`pch`), which decides a pass only; a stage that does not pass with it is run again on
+    the plain headers, whose outcome then stands (a PCH clang calls unusable is deleted, then rebuilt)."""
+    if not texts:
+        return []
+    import subprocess
+
+    from . import pch
+
+    def start(text, use):
+        p = subprocess.Popen(pch.command(cxx, use), stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE, text=True)
+        p.stdin.write(text)
+        p.stdin.close()
+        return p
+
+    made = pch.ready(cxx, _checker_key(cxx).hexdigest())
+    uses = [made if made is not None and pch.usable(text) else None for text in texts]
+    procs = [start(text, use) for text, use in zip(texts, uses)]
+    results = [_finish(p) for p in procs]
+    again = {}
+    for i, (text, use) in enumerate(zip(texts, uses)):
+        if use is not None and results[i][0] != 0:
+            if pch.broken(results[i][1]):
+                pch.discard(use)
+            again[i] = start(text, None)
+    for i, p in again.items():
+        results[i] = _finish(p)
+    return results
+
+
+def _finish(p) -> tuple[int, str]:
+    stderr = p.stderr.read()
+    return p.wait(), stderr
 
 
 def _origin(bundle, prog: str, stage: str, out, line: int, col: int = 0) -> tuple[str, int, str]:

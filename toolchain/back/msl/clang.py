@@ -6,6 +6,8 @@ import os
 import shutil
 from pathlib import Path
 
+from ...native_format import CACHE
+
 HERE = Path(__file__).resolve().parent
 SHIM = HERE / "shim"
 CLANG_NAMES = ("clang++-14", "clang++-15", "clang++-16", "clang++")
@@ -60,7 +62,7 @@ def clang() -> str | None:
 
 
 def cache_root() -> Path:
-    env = os.environ.get("PRISM_CACHE_DIR")
+    env = os.environ.get(CACHE["root_env"])  # PRISM_CACHE_DIR
     if env:
         return Path(env)
     xdg = os.environ.get("XDG_CACHE_HOME")
