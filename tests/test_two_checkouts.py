@@ -282,6 +282,11 @@ def pair():
         shutil.rmtree(base, ignore_errors=True)
 
 
+def _path_line(line: str) -> bool:
+    """A PRISM_COMPILE_EXPLAIN line naming the path taken (not the one printing the direct key's material)."""
+    return line.startswith(EXPLAIN) and not line.startswith(EXPLAIN + "key ")
+
+
 def _manifest_version(d: Path) -> str:
     return json.loads((d / "manifest.json").read_text())["versions"]["prism"]
 
@@ -348,7 +353,7 @@ def test_the_launchers_front_door_and_server_paths_were_taken(pair):
         if not co.front.is_file():
             pytest.skip("no front door (cargo missing): ./prism compile runs the Python CLI")
         assert co.front.stat().st_mtime_ns > co.cloned_ns, "the front door was not built from the clone"
-        said = {n: [ln.removeprefix(EXPLAIN) for ln in r.stderr.splitlines() if ln.startswith(EXPLAIN)]
+        said = {n: [ln.removeprefix(EXPLAIN) for ln in r.stderr.splitlines() if _path_line(ln)]
                 for n, r in co.runs.items()}
         assert said["launcher"][0].startswith("direct: miss (no entry"), said["launcher"]
         assert said["launcher again"][0].startswith("direct: hit"), said["launcher again"]
@@ -385,7 +390,7 @@ def test_one_directory_one_command_each_checkout_its_own_answer(pair):
         assert r.returncode == 0, f"{name}: {r.stderr}"
     assert pair.shared_versions == [pair.a.version, pair.a.version, pair.b.version, pair.a.version]
     if pair.a.front.is_file():
-        first = {n: next(ln for ln in r.stderr.splitlines() if ln.startswith(EXPLAIN)) for n, r in pair.shared.items()}
+        first = {n: next(ln for ln in r.stderr.splitlines() if _path_line(ln)) for n, r in pair.shared.items()}
         assert first["A again"].startswith(EXPLAIN + "direct: hit"), first
         assert first["B"].startswith(EXPLAIN + "direct: miss (no entry"), first
         assert first["A last"].startswith(EXPLAIN + "direct: hit"), first
