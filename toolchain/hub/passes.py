@@ -42,11 +42,16 @@ def _unwrap_arrays(types: dict[int, Instruction], type_id: int) -> tuple[int, li
     return type_id, dims
 
 
+DIM_SUBPASS_DATA = 6  # SPIR-V's Dim of an input attachment (`subpassInput`)
+
+
 def is_storage_image(t) -> bool:
     """Whether an OpTypeImage is a storage image: its Sampled operand (operands: result id, sampled type,
-    Dim, Depth, Arrayed, MS, Sampled, Format) is 2. (Reading the Format operand instead made every storage
-    image but an rgba16f one a sampled texture: wrong registers, bindings and descriptors.)"""
-    return t.operands[6] == 2
+    Dim, Depth, Arrayed, MS, Sampled, Format) is 2 and it is not an input attachment, whose Sampled is 2
+    too (a subpass input is read as a texture everywhere but Vulkan: HLSL's t registers, Metal's
+    textures). (Reading the Format operand instead made every storage image but an rgba16f one a sampled
+    texture; counting the input attachments among them put each at one HLSL register, t0.)"""
+    return t.operands[6] == 2 and t.operands[2] != DIM_SUBPASS_DATA
 
 
 def classify_resources(mod: Module) -> list[Resource]:
