@@ -10,10 +10,8 @@ import os
 import stat
 from contextlib import contextmanager
 
-from typing import TYPE_CHECKING
-if TYPE_CHECKING:
-    from collections.abc import Iterator
-    from pathlib import Path
+from collections.abc import Iterator
+from pathlib import Path
 
 from .errors import error
 from .native_format import MARKER, MARKER_TEXT, OLD_TAG, TMP_TAG  # (shared with native/prism-compile)
@@ -103,8 +101,6 @@ def _mkdtemp_beside(target: str, prefix: str) -> str:
 
 def mkdtemp_beside(target: Path, prefix: str) -> Path:
     """A new directory beside `target`, with the umask's permissions."""
-    from pathlib import Path
-
     return Path(_mkdtemp_beside(posix_path(target), prefix))
 
 
@@ -119,8 +115,6 @@ def atomic_dir(target: str | os.PathLike) -> Iterator[Path]:
     """Yield a fresh temporary directory beside `target`; on success it replaces `target`
     (an existing directory is swapped out and removed), on failure it is deleted and `target`
     is untouched. `target` must be replaceable (`check_replaceable`)."""
-    from pathlib import Path
-
     with atomic_dir_path(target) as tmp:
         yield Path(tmp)
 
@@ -163,8 +157,6 @@ def atomic_dir_path(target: str | os.PathLike) -> Iterator[str]:
 def write_file_atomic(path: str | os.PathLike, data: bytes | str) -> None:
     """Write one file via a temporary file and rename (with the umask's permissions)."""
     import tempfile
-    from pathlib import Path
-
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)

@@ -11,10 +11,8 @@ from __future__ import annotations
 import os
 import sys
 
-from typing import TYPE_CHECKING
-if TYPE_CHECKING:
-    from collections.abc import Iterable
-    from typing import TextIO
+from collections.abc import Iterable  # (these two are loaded by the time any `prism` process gets here)
+from io import TextIOBase
 
 _FIELDS = ("file", "line", "col", "message", "severity")
 EXCERPT_WIDTH = 160  # characters of a source line shown under a diagnostic
@@ -195,7 +193,7 @@ def _source_line(file: str, line: int) -> str | None:
     return lines[line - 1].rstrip("\r\n") if lines and 0 < line <= len(lines) else None
 
 
-def color_wanted(choice: str, stream: TextIO) -> bool:
+def color_wanted(choice: str, stream: TextIOBase) -> bool:
     """`--color always|never|auto`: auto is on for a terminal unless NO_COLOR is set (no-color.org)."""
     if choice == "always":
         return True
@@ -210,7 +208,7 @@ class Reporter:
     until `close()`, which writes one document `{"diagnostics": [...], "summary": ...}` — so the whole
     stream parses with one `json.loads`."""
 
-    def __init__(self, errfmt: str = "gcc", color: str = "auto", stream: TextIO | None = None):
+    def __init__(self, errfmt: str = "gcc", color: str = "auto", stream: TextIOBase | None = None):
         self.errfmt = errfmt
         self.stream = stream or sys.stderr
         tty = bool(getattr(self.stream, "isatty", lambda: False)())

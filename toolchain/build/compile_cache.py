@@ -34,11 +34,10 @@ from __future__ import annotations
 import os
 import sys
 
-from typing import TYPE_CHECKING
-if TYPE_CHECKING:
-    from pathlib import Path
+from pathlib import Path
 
-    from .cache import Cache
+# `Cache` in the annotations below is toolchain.build.cache.Cache, imported where it is used: with the
+# cache off (`--no-cache`) this module loads nothing of it
 
 from ..native_format import CACHE, DIRECT, DIRECT_FORMAT
 
@@ -50,8 +49,6 @@ def enabled() -> bool:
 
 
 def cache_dir() -> Path:
-    from pathlib import Path
-
     env = os.environ.get(DIR_ENV)
     if env:
         return Path(env)
@@ -102,8 +99,6 @@ def summary_line(source: str, programs: int, stage_files: int, targets, out_dir:
 
 def lookup(cache: Cache, ik: str) -> dict | None:
     """The pack ({"files", "meta"}) for `ik` when every recorded dependency is unchanged, else None."""
-    from pathlib import Path
-
     from .cache import Cache, hash_deps
 
     deps = cache.read_deps(ik)
@@ -141,8 +136,6 @@ def restore(pack: dict, out_dir: str, depfile: str | None) -> str:
 def store(cache: Cache, ik: str, summary: tuple, dependencies: list[str], files: dict[str, bytes]) -> None:
     """Remember a successful compile's files under `ik` + the content of what it read. `summary`: (source,
     programs, stage files, targets, warnings) as `toolchain.build_one.summary_of` gives them."""
-    from pathlib import Path
-
     from .cache import Cache, hash_deps
 
     source, programs, n_files, targets, warnings = summary
@@ -243,8 +236,6 @@ def _isatty(stream) -> bool:
 
 
 def direct_path(cache_root: str | os.PathLike, dkey: str) -> Path:
-    from pathlib import Path
-
     return Path(cache_root) / DIRECT["dir"] / dkey[:2] / f"{dkey}.json"
 
 
@@ -269,8 +260,6 @@ def remember_direct(cached: tuple[str, str], argv: list[str], options: dict, out
     call just runs Python) when the pack is not in the cache, a dependency is unreadable, or a path or the
     text is not UTF-8; a cache that cannot be written only costs the native hit."""
     import json
-    from pathlib import Path
-
     from ..artifact_files import depfile_text
     from ..identity import identity_stats
     from .cache import Cache, hash_deps
